@@ -1,0 +1,78 @@
+#pragma once
+// The D3Q19 lattice-Boltzmann fluid, in lattice units (agrid = dt = 1, rho0 = 1).
+// Node (i, j, k) sits at ((i, j, k) + 1/2) agrid. Walls are halfway bounce-back
+// planes on the faces of the box; axes without walls are periodic.
+//
+// The contract the rest of the solver relies on (implementation in this folder):
+//  - step(): one fused stream-collide with Guo forcing, using the body force
+//    density plus the force field accumulated since the previous step, which it
+//    then clears. It also refreshes the macroscopic fields rho and u, where
+//    u = (sum_i c_i f_i + F/2) / rho (the half-force correction).
+//  - the fields read by interpolate_velocity() and velocity() are those of the
+//    last step() (or of the initial equilibrium).
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+
+#include "solver/core/vec.hpp"
+
+namespace cytosol {
+
+enum class Collision { bgk, trt };
+enum class Precision { f64, f32 };
+
+struct WallPlanes {
+  bool present = false;
+  Vec3 u_low = Vec3::Zero();   // velocity of the wall at coordinate 0 (lattice units)
+  Vec3 u_high = Vec3::Zero();  // velocity of the wall at coordinate n (lattice units)
+};
+
+struct FluidParams {
+  std::array<int, 3> n{16, 16, 16};  // nodes per axis
+  double tau = 0.68;                 // relaxation time of the shear modes, > 1/2
+  Collision collision = Collision::trt;
+  double magic = 3.0 / 16.0;         // TRT: (tau+ - 1/2)(tau- - 1/2); 3/16 puts walls half-way exactly
+  Precision precision = Precision::f64;
+  std::array<WallPlanes, 3> walls{};  // walls normal to x, y, z
+};
+
+class Fluid {
+ public:
+  virtual ~Fluid() = default;
+  virtual const FluidParams& params() const = 0;
+  std::int64_t nodes() const {
+    const auto& n = params().n;
+    return std::int64_t{n[0]} * n[1] * n[2];
+  }
+
+  virtual void step() = 0;
+  // Uniform force density on every node (persistent until changed).
+  virtual void set_body_force(const Vec3& f) = 0;
+  // Adds to the force field of the coming step() (cleared by it).
+  virtual void add_force(int i, int j, int k, const Vec3& f) = 0;
+
+  // Macroscopic fields of the last step.
+  virtual double density(int i, int j, int k) const = 0;
+  virtual Vec3 velocity(int i, int j, int k) const = 0;
+  // Trilinear interpolation of u over the 8 nodes around each x (lattice coordinates,
+  // so node centres at integer + 1/2); periodic axes wrap, walled axes clamp to the
+  // outermost nodes.
+  virtual void interpolate_velocity(std::span<const Vec3> x, std::span<Vec3> u) const = 0;
+  // Spreads each force F (lattice units) onto the same 8 nodes with the same weights.
+  virtual void spread_force(std::span<const Vec3> x, std::span<const Vec3> F) = 0;
+
+  // Conservation diagnostics: sum of rho, and sum of rho u (with the half-force correction).
+  virtual double total_mass() const = 0;
+  virtual Vec3 total_momentum() const = 0;
+  // Sets every node to the equilibrium of (rho, u).
+  virtual void initialise(double rho, const Vec3& u) = 0;
+  // Empty when healthy, else what is wrong (non-finite populations, Mach number).
+  virtual std::string health() const = 0;
+};
+
+// Throws std::invalid_argument for tau <= 1/2, a non-positive size or magic <= 0.
+std::unique_ptr<Fluid> make_fluid(const FluidParams& p);
+
+}  // namespace cytosol

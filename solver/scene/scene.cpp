@@ -1,0 +1,103 @@
+#include "solver/scene/scene.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace cytosol {
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+}  // namespace
+
+void Scene::check_time_step() const {
+  for (const auto& e : effects_) {
+    const double bound = e->dt_bound_us(world);
+    if (world.dt_us > bound) {
+      std::ostringstream msg;
+      msg << e->name() << ": dt_us = " << world.dt_us << " exceeds this effect's stability bound "
+          << bound << " us";
+      throw std::invalid_argument(msg.str());
+    }
+  }
+}
+
+void Scene::integrate_half_kick() {
+  const double h = 0.5 * world.dt_us;
+  for (auto& set : world.points) {
+    const double c = h / set.mass_fg;
+    const auto n = static_cast<std::ptrdiff_t>(set.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+      if (!set.is_fixed(static_cast<std::size_t>(i))) set.v[i] += c * set.f[i];
+  }
+}
+
+void Scene::integrate_drift() {
+  const double dt = world.dt_us;
+  for (auto& set : world.points) {
+    const auto n = static_cast<std::ptrdiff_t>(set.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      if (!set.is_fixed(static_cast<std::size_t>(i))) set.x[i] += dt * set.v[i];
+      set.f[i].setZero();
+    }
+  }
+}
+
+void Scene::step() {
+  auto t0 = Clock::now();
+  integrate_half_kick();
+  integrate_drift();
+  cost_s_["integrate"] += seconds_since(t0);
+  for (auto& e : effects_) {
+    t0 = Clock::now();
+    e->add_forces(world);
+    cost_s_[std::string(e->name())] += seconds_since(t0);
+  }
+  t0 = Clock::now();
+  integrate_half_kick();
+  cost_s_["integrate"] += seconds_since(t0);
+  for (auto& e : effects_) {
+    t0 = Clock::now();
+    e->advance(world);
+    cost_s_[std::string(e->name())] += seconds_since(t0);
+  }
+  ++world.step;
+}
+
+void Scene::check_health() const {
+  for (const auto& e : effects_) {
+    std::string why = e->health(world);
+    if (!why.empty()) {
+      std::ostringstream msg;
+      msg << e->name() << ": " << why << " at step " << world.step;
+      throw Unstable(msg.str());
+    }
+  }
+  for (const auto& set : world.points)
+    for (std::size_t i = 0; i < set.size(); ++i)
+      if (!set.x[i].allFinite() || !set.v[i].allFinite()) {
+        std::ostringstream msg;
+        msg << set.name << ": non-finite position or velocity of point " << i << " at step "
+            << world.step;
+        throw Unstable(msg.str());
+      }
+}
+
+void Scene::run(std::int64_t n) {
+  for (std::int64_t i = 0; i < n; ++i) {
+    step();
+    if (watch_every > 0 && world.step % watch_every == 0) check_health();
+  }
+}
+
+std::vector<std::string> Scene::effect_names() const {
+  std::vector<std::string> names;
+  for (const auto& e : effects_) names.emplace_back(e->name());
+  return names;
+}
+
+}  // namespace cytosol

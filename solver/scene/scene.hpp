@@ -1,0 +1,60 @@
+#pragma once
+// A Scene is the set of effects a case asks for, and the one step loop.
+//
+// Step order (written once, here; ESPResSo's velocity-Verlet order):
+//   1. points: v += dt f / 2m, x += dt v            (f of the previous step)
+//   2. points: f = 0; every effect adds its forces  (membrane, particles,
+//      confinement, external, coupling: the coupling reads the fluid velocity
+//      of the previous step and spreads its reaction onto the fluid)
+//   3. points: v += dt f / 2m
+//   4. every effect advances its own state          (fluid collide-stream with
+//      the forces just spread)
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "solver/scene/effect.hpp"
+#include "solver/scene/world.hpp"
+
+namespace cytosol {
+
+// A run that went unstable: which effect, what ran away, at which step.
+struct Unstable : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Scene {
+ public:
+  World world;
+
+  // Takes ownership; returns a reference for the caller to keep.
+  template <class E>
+  E& add(std::unique_ptr<E> effect) {
+    E& ref = *effect;
+    effects_.push_back(std::move(effect));
+    return ref;
+  }
+
+  // Refuses a time step past any effect's stability bound (throws std::invalid_argument).
+  void check_time_step() const;
+  // Advances n steps; checks health every `watch_every` steps and throws Unstable.
+  void run(std::int64_t n);
+  void step();
+  // The watchdog: non-finite or runaway state in any effect or point set.
+  void check_health() const;
+
+  std::vector<std::string> effect_names() const;
+  // Wall time spent in each effect (plus "integrate"), seconds.
+  const std::map<std::string, double>& cost_by_effect_s() const { return cost_s_; }
+  std::int64_t watch_every = 100;
+
+ private:
+  void integrate_half_kick();
+  void integrate_drift();
+  std::vector<std::unique_ptr<Effect>> effects_;
+  std::map<std::string, double> cost_s_;
+};
+
+}  // namespace cytosol

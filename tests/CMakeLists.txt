@@ -1,0 +1,21 @@
+include(GoogleTest)
+# tests/<area>/*.cpp -> test_<area>, linked to that area's library, label `unit`.
+function(cytosol_tests area)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(srcs)
+    add_executable(test_${area} ${srcs})
+    target_link_libraries(test_${area} PRIVATE ${ARGN} GTest::gtest_main)
+    gtest_discover_tests(test_${area} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
+cytosol_tests(units cytosol_units)
+cytosol_tests(fluid cytosol_fluid cytosol_units)
+cytosol_tests(mesh cytosol_mesh)
+cytosol_tests(membrane cytosol_membrane)
+cytosol_tests(particles cytosol_particles)
+cytosol_tests(coupling cytosol_coupling cytosol_membrane cytosol_mesh cytosol_units)
+cytosol_tests(scene cytosol_scene)
+cytosol_tests(harness cytosol_harness)
+
+add_subdirectory(reproduction)

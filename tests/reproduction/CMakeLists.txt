@@ -1,0 +1,9 @@
+# Every case's quick tier is one ctest test (label `reproduction`); it passes only
+# when the run exits 0, i.e. every check passed.
+file(GLOB cases CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cases/*.json)
+foreach(case ${cases})
+  get_filename_component(name ${case} NAME_WE)
+  add_test(NAME reproduction.${name}
+    COMMAND cytosol run ${case} --tier quick --out ${CMAKE_BINARY_DIR}/results)
+  set_tests_properties(reproduction.${name} PROPERTIES LABELS reproduction TIMEOUT 900)
+endforeach()
