@@ -9,9 +9,12 @@
 //    then clears. It also refreshes the macroscopic fields rho and u, where
 //    u = (sum_i c_i f_i + F/2) / rho (the half-force correction).
 //  - the fields read by interpolate_velocity() and velocity() are those of the
-//    last step() (or of the initial equilibrium).
+//    last step() (or of the initial equilibrium). step() computes them from the
+//    populations it collides, so after step n they describe time n - 1 with the
+//    force of step n: the coupling of step n + 1 reads the fluid one step back.
 #include <array>
 #include <cstdint>
+#include <iosfwd>
 #include <memory>
 #include <span>
 #include <string>
@@ -56,9 +59,13 @@ class Fluid {
   // Macroscopic fields of the last step.
   virtual double density(int i, int j, int k) const = 0;
   virtual Vec3 velocity(int i, int j, int k) const = 0;
+  // Mean u over the plane `index` normal to `axis` (0, 1, 2): a flow profile sample.
+  virtual Vec3 mean_velocity(int axis, int index) const = 0;
   // Trilinear interpolation of u over the 8 nodes around each x (lattice coordinates,
   // so node centres at integer + 1/2); periodic axes wrap, walled axes clamp to the
-  // outermost nodes.
+  // outermost nodes: between a wall and the first node centre, and beyond the wall,
+  // a point sees (and spreads onto) that first layer only, so no force is lost in a
+  // wall. Throws std::invalid_argument for a non-finite x or spans of unequal size.
   virtual void interpolate_velocity(std::span<const Vec3> x, std::span<Vec3> u) const = 0;
   // Spreads each force F (lattice units) onto the same 8 nodes with the same weights.
   virtual void spread_force(std::span<const Vec3> x, std::span<const Vec3> F) = 0;
@@ -68,11 +75,20 @@ class Fluid {
   virtual Vec3 total_momentum() const = 0;
   // Sets every node to the equilibrium of (rho, u).
   virtual void initialise(double rho, const Vec3& u) = 0;
+  // Sets one node to the equilibrium of (rho, u): an initial condition node by node.
+  virtual void initialise_node(int i, int j, int k, double rho, const Vec3& u) = 0;
   // Empty when healthy, else what is wrong (non-finite populations, Mach number).
   virtual std::string health() const = 0;
+
+  // Checkpoint of the whole lattice state (populations, fields, body force), bit-exact
+  // on the same machine; forces added since the last step() are not saved. load()
+  // throws std::runtime_error when the stream is not a checkpoint of this lattice.
+  virtual void save(std::ostream& out) const = 0;
+  virtual void load(std::istream& in) = 0;
 };
 
-// Throws std::invalid_argument for tau <= 1/2, a non-positive size or magic <= 0.
+// Throws std::invalid_argument for tau <= 1/2, a non-positive size, magic <= 0 or a
+// wall velocity that is not finite or not in the wall's plane.
 std::unique_ptr<Fluid> make_fluid(const FluidParams& p);
 
 }  // namespace cytosol

@@ -1,0 +1,46 @@
+// One lattice step (fused stream-collide, forcing, fields) against the memory
+// roofline: MLUPS, effective GB/s at 19 populations read and written per node
+// (304 B in double, 152 in float), and that as a fraction of STREAM triad.
+#include <benchmark/benchmark.h>
+
+#include "bench/roofline.hpp"
+#include "solver/fluid/fluid.hpp"
+
+namespace {
+
+using cytosol::FluidParams;
+using cytosol::Precision;
+
+void BM_FluidStep(benchmark::State& state) {
+  FluidParams p;
+  const int n = static_cast<int>(state.range(0));
+  p.n = {n, n, n};
+  p.precision = state.range(1) == 64 ? Precision::f64 : Precision::f32;
+  p.walls[2].present = state.range(2) != 0;
+  auto fluid = cytosol::make_fluid(p);
+  fluid->set_body_force({1e-6, 0, 0});
+  const double roofline_gbs = cytosol::bench::stream_triad_gbs();
+  for (int warm = 0; warm < 2; ++warm) fluid->step();
+  for (auto _ : state) fluid->step();
+
+  const double nodes = double(fluid->nodes());
+  const double bytes = nodes * 19 * 2 * (state.range(1) / 8);
+  using benchmark::Counter;
+  state.counters["MLUPS"] = Counter(nodes * 1e-6, Counter::kIsIterationInvariantRate);
+  state.counters["GB/s"] = Counter(bytes * 1e-9, Counter::kIsIterationInvariantRate);
+  state.counters["roofline"] = Counter(bytes * 1e-9 / roofline_gbs, Counter::kIsIterationInvariantRate);
+}
+
+// Arguments: nodes per axis, storage bits, walls on z.
+BENCHMARK(BM_FluidStep)
+    ->ArgNames({"n", "bits", "zwalls"})
+    ->Args({64, 64, 0})
+    ->Args({128, 64, 0})
+    ->Args({128, 64, 1})
+    ->Args({64, 32, 0})
+    ->Args({128, 32, 0})
+    ->Args({128, 32, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace

@@ -1,0 +1,331 @@
+#include "harness/case_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+namespace cytosol::harness {
+namespace {
+
+const std::vector<std::string> kTiers = {"quick", "full"};
+const std::vector<std::string> kEffects = {"fluid",     "walls",    "membrane",   "particles",
+                                           "coupling",  "confinement", "external"};
+
+[[noreturn]] void fail(const std::string& path, const std::string& key, const std::string& what) {
+  throw CaseError(path + ": " + key + ": " + what);
+}
+
+void require_only(const json& obj, const std::vector<TopKey>& keys, const std::string& path,
+                  const std::string& prefix) {
+  for (const auto& [k, v] : obj.items()) {
+    (void)v;
+    if (std::none_of(keys.begin(), keys.end(), [&](const TopKey& t) { return t.key == k; })) {
+      std::string known;
+      for (const auto& t : keys) known += (known.empty() ? "" : ", ") + t.key;
+      fail(path, prefix + k, "unknown key (expected one of " + known + ")");
+    }
+  }
+  for (const auto& t : keys)
+    if (t.required && !obj.contains(t.key)) fail(path, prefix + t.key, "missing (" + t.doc + ")");
+}
+
+std::string get_string(const json& obj, const std::string& key, const std::string& path,
+                       const std::string& prefix) {
+  if (!obj.contains(key)) return {};
+  if (!obj[key].is_string()) fail(path, prefix + key, "expected a string, got " + obj[key].dump());
+  return obj[key].get<std::string>();
+}
+
+// A parameter object: every key known to the protocol and of the right type and range.
+void check_parameters(const json& obj, const ProtocolSpec& p, const std::string& path,
+                      const std::string& prefix) {
+  if (!obj.is_object()) fail(path, prefix, "expected an object of parameters");
+  for (const auto& [k, v] : obj.items()) {
+    const KeySpec* spec = find_key(p.parameters, k);
+    if (!spec) fail(path, prefix + "." + k, "unknown parameter of protocol " + p.name);
+    spec->validate(v, path + ": " + prefix + "." + k);
+  }
+}
+
+void check_sweep(const json& obj, const ProtocolSpec& p, const std::string& path,
+                 const std::string& prefix) {
+  if (!obj.is_object()) fail(path, prefix, "expected an object: parameter -> list of values");
+  for (const auto& [k, v] : obj.items()) {
+    const KeySpec* spec = find_key(p.parameters, k);
+    if (!spec) fail(path, prefix + "." + k, "unknown parameter of protocol " + p.name);
+    if (!v.is_array() || v.empty()) fail(path, prefix + "." + k, "expected a non-empty list");
+    for (std::size_t i = 0; i < v.size(); ++i)
+      spec->validate(v[i], path + ": " + prefix + "." + k + "[" + std::to_string(i) + "]");
+  }
+}
+
+void check_points(const json& arr, const ProtocolSpec& p, const std::string& path,
+                  const std::string& prefix) {
+  if (!arr.is_array()) fail(path, prefix, "expected a list of parameter objects");
+  for (std::size_t i = 0; i < arr.size(); ++i)
+    check_parameters(arr[i], p, path, prefix + "[" + std::to_string(i) + "]");
+}
+
+const std::vector<TopKey>& tier_keys() {
+  static const std::vector<TopKey> keys = {
+      {"parameters", "object", "parameter values for this tier, over the case's", false},
+      {"sweep", "object", "replaces the case's sweep lists for the keys it names", false},
+      {"points", "list", "replaces the case's points", false},
+  };
+  return keys;
+}
+
+const std::vector<TopKey>& assumed_keys() {
+  static const std::vector<TopKey> keys = {
+      {"key", "string", "the parameter (or model constant) the paper does not give", true},
+      {"value", "any", "the value chosen", true},
+      {"why", "string", "the physical reasoning", true},
+  };
+  return keys;
+}
+
+Check parse_check(const json& j, std::size_t i, const Case& c, const References& refs) {
+  const std::string at = "checks[" + std::to_string(i) + "].";
+  if (!j.is_object()) fail(c.path, at, "expected an object");
+  require_only(j, check_keys(), c.path, at);
+  Check k;
+  k.measure = get_string(j, "measure", c.path, at);
+  if (std::none_of(c.protocol->measures.begin(), c.protocol->measures.end(),
+                   [&](const MeasureSpec& m) { return m.name == k.measure; }))
+    fail(c.path, at + "measure", "protocol " + c.protocol->name + " measures no '" + k.measure + "'");
+  k.name = j.contains("name") ? get_string(j, "name", c.path, at) : k.measure;
+  k.why = get_string(j, "why", c.path, at);
+  if (k.why.empty()) fail(c.path, at + "why", "every tolerance needs a reason");
+  k.xfail = get_string(j, "xfail", c.path, at);
+  if (j.contains("at")) {
+    check_parameters(j["at"], *c.protocol, c.path, at + "at");
+    k.at = j["at"];
+  }
+  k.reference = get_string(j, "reference", c.path, at);
+  if (!k.reference.empty() && !refs.has(k.reference))
+    fail(c.path, at + "reference", "no entry '" + k.reference + "' in reference/*.json");
+  auto tol = [&](const char* key) -> std::optional<double> {
+    if (!j.contains(key)) return std::nullopt;
+    if (!j[key].is_number() || j[key].get<double>() < 0)
+      fail(c.path, at + key, "expected a non-negative number, got " + j[key].dump());
+    return j[key].get<double>();
+  };
+  k.rel = tol("rel");
+  k.abs = tol("abs");
+  k.n_sigma = tol("n_sigma");
+  auto read_bounds = [&](const json& b, const std::string& where) {
+    if (!b.is_array() || b.size() != 2 || !b[0].is_number() || !b[1].is_number() ||
+        b[0].get<double>() > b[1].get<double>())
+      fail(c.path, where, "expected [lo, hi] with lo <= hi, got " + b.dump());
+    return std::make_pair(b[0].get<double>(), b[1].get<double>());
+  };
+  if (j.contains("bounds")) k.bounds = read_bounds(j["bounds"], at + "bounds");
+  const bool ref_bounds = !k.reference.empty() && refs.at(k.reference).contains("bounds");
+  if (ref_bounds && !k.bounds) k.bounds = read_bounds(refs.at(k.reference)["bounds"], at + "reference");
+  const bool has_tol = k.rel || k.abs || k.n_sigma;
+  if (!k.bounds && k.reference.empty())
+    fail(c.path, at + "reference", "a check needs a reference or bounds");
+  if (!k.bounds && !has_tol) fail(c.path, at + "rel", "a check against a value needs rel, abs or n_sigma");
+  return k;
+}
+
+json cartesian(const json& sweep) {
+  json points = json::array({json::object()});
+  for (const auto& [k, values] : sweep.items()) {
+    json next = json::array();
+    for (const auto& p : points)
+      for (const auto& v : values) {
+        json q = p;
+        q[k] = v;
+        next.push_back(q);
+      }
+    points = next;
+  }
+  return points;
+}
+
+}  // namespace
+
+const std::vector<TopKey>& case_keys() {
+  static const std::vector<TopKey> keys = {
+      {"case", "string", "the case's name; must equal the file name without .json", true},
+      {"title", "string", "one line saying what it measures", true},
+      {"source", "string", "the table, figure or section of the paper it reproduces", true},
+      {"protocol", "string", "the computational experiment (see the protocol list below)", true},
+      {"effects", "list of strings", "the effects the scene builds: fluid, walls, membrane, "
+                                     "particles, coupling, confinement, external", true},
+      {"parameters", "object", "protocol parameters (see the protocol's table)", false},
+      {"sweep", "object", "parameter -> list of values; the run covers their cartesian product",
+       false},
+      {"points", "list", "explicit parameter objects, each crossed with the sweep", false},
+      {"tiers", "object", "`quick` (ctest) and `full` (nightly): parameters/sweep/points per tier",
+       true},
+      {"assumed", "list", "every value the paper does not give: {key, value, why}", false},
+      {"checks", "list", "measured against reference (see the check keys)", true},
+      {"notes", "string", "free text for the reader of the report", false},
+  };
+  return keys;
+}
+
+const std::vector<TopKey>& check_keys() {
+  static const std::vector<TopKey> keys = {
+      {"name", "string", "label in the report (default: the measure)", false},
+      {"measure", "string", "one of the protocol's measures", true},
+      {"at", "object", "the parameter values of the point it applies to (default: every point)",
+       false},
+      {"reference", "string", "an entry of reference/*.json", false},
+      {"rel", "number >= 0", "relative tolerance: pass when |m - r| <= abs + rel |r|", false},
+      {"abs", "number >= 0", "absolute tolerance, in the measure's unit", false},
+      {"n_sigma", "number >= 0", "pass when |m - r| <= n_sigma * standard error of m", false},
+      {"bounds", "[lo, hi]", "pass when lo <= m <= hi (or taken from the reference)", false},
+      {"why", "string", "the reason for this tolerance (required)", true},
+      {"xfail", "string", "a known miss and its reason: FAIL is reported as XFAIL", false},
+  };
+  return keys;
+}
+
+Case parse_case(const json& doc, const std::string& path, const References& refs) {
+  if (!doc.is_object()) fail(path, "(top level)", "expected a JSON object");
+  require_only(doc, case_keys(), path, "");
+  Case c;
+  c.path = path;
+  c.name = get_string(doc, "case", path, "");
+  const std::string stem = std::filesystem::path(path).stem().string();
+  if (!path.empty() && c.name != stem)
+    fail(path, "case", "expected \"" + stem + "\" (the file name), got \"" + c.name + "\"");
+  c.title = get_string(doc, "title", path, "");
+  c.source = get_string(doc, "source", path, "");
+  c.notes = get_string(doc, "notes", path, "");
+  const std::string proto = get_string(doc, "protocol", path, "");
+  c.protocol = find_protocol(proto);
+  if (!c.protocol) {
+    std::string known;
+    for (const auto& p : protocols()) known += (known.empty() ? "" : ", ") + p.name;
+    fail(path, "protocol", "expected one of " + known + ", got \"" + proto + "\"");
+  }
+  const json& eff = doc["effects"];
+  if (!eff.is_array()) fail(path, "effects", "expected a list of effect names");
+  for (const auto& e : eff) {
+    if (!e.is_string() ||
+        std::find(kEffects.begin(), kEffects.end(), e.get<std::string>()) == kEffects.end())
+      fail(path, "effects", "unknown effect " + e.dump());
+    const auto name = e.get<std::string>();
+    const auto& req = c.protocol->required_effects;
+    const auto& opt = c.protocol->optional_effects;
+    if (std::find(req.begin(), req.end(), name) == req.end() &&
+        std::find(opt.begin(), opt.end(), name) == opt.end())
+      fail(path, "effects", "protocol " + proto + " cannot build effect \"" + name + "\"");
+    c.effects.push_back(name);
+  }
+  for (const auto& r : c.protocol->required_effects)
+    if (std::find(c.effects.begin(), c.effects.end(), r) == c.effects.end())
+      fail(path, "effects", "protocol " + proto + " needs effect \"" + r + "\"");
+  if (doc.contains("parameters")) {
+    check_parameters(doc["parameters"], *c.protocol, path, "parameters");
+    c.parameters = doc["parameters"];
+  }
+  if (doc.contains("sweep")) {
+    check_sweep(doc["sweep"], *c.protocol, path, "sweep");
+    c.sweep = doc["sweep"];
+  }
+  if (doc.contains("points")) {
+    check_points(doc["points"], *c.protocol, path, "points");
+    c.points = doc["points"];
+  }
+  const json& tiers = doc["tiers"];
+  if (!tiers.is_object()) fail(path, "tiers", "expected an object with quick and full");
+  for (const auto& [t, spec] : tiers.items()) {
+    if (std::find(kTiers.begin(), kTiers.end(), t) == kTiers.end())
+      fail(path, "tiers." + t, "unknown tier (expected quick or full)");
+    if (!spec.is_object()) fail(path, "tiers." + t, "expected an object");
+    require_only(spec, tier_keys(), path, "tiers." + t + ".");
+    if (spec.contains("parameters"))
+      check_parameters(spec["parameters"], *c.protocol, path, "tiers." + t + ".parameters");
+    if (spec.contains("sweep")) check_sweep(spec["sweep"], *c.protocol, path, "tiers." + t + ".sweep");
+    if (spec.contains("points"))
+      check_points(spec["points"], *c.protocol, path, "tiers." + t + ".points");
+  }
+  if (!tiers.contains("quick")) fail(path, "tiers.quick", "missing: every case runs in ctest");
+  c.tiers = tiers;
+  if (doc.contains("assumed")) {
+    if (!doc["assumed"].is_array()) fail(path, "assumed", "expected a list of {key, value, why}");
+    for (std::size_t i = 0; i < doc["assumed"].size(); ++i) {
+      const json& a = doc["assumed"][i];
+      const std::string at = "assumed[" + std::to_string(i) + "].";
+      if (!a.is_object()) fail(path, at, "expected an object");
+      require_only(a, assumed_keys(), path, at);
+      if (get_string(a, "why", path, at).empty()) fail(path, at + "why", "needs a reason");
+    }
+    c.assumed = doc["assumed"];
+  }
+  if (!doc["checks"].is_array()) fail(path, "checks", "expected a list");
+  for (std::size_t i = 0; i < doc["checks"].size(); ++i)
+    c.checks.push_back(parse_check(doc["checks"][i], i, c, refs));
+  // Every point of every tier must resolve: bad input is refused before anything runs.
+  for (const auto& [t, spec] : tiers.items()) (void)spec, resolve_points(c, t, json::object());
+  return c;
+}
+
+Case load_case(const std::string& path, const References& refs) {
+  std::ifstream in(path);
+  if (!in) throw CaseError(path + ": cannot open");
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw CaseError(path + ": not valid JSON: " + e.what());
+  }
+  return parse_case(doc, path, refs);
+}
+
+std::vector<json> resolve_points(const Case& c, const std::string& tier, const json& overrides) {
+  if (!c.tiers.contains(tier)) fail(c.path, "tiers." + tier, "this case has no such tier");
+  const json& t = c.tiers[tier];
+  json sweep = c.sweep;
+  if (t.contains("sweep"))
+    for (const auto& [k, v] : t["sweep"].items()) sweep[k] = v;
+  const json& explicit_points = t.contains("points") ? t["points"] : c.points;
+  json base = json::object();
+  for (const auto& s : c.protocol->parameters) base[s.key] = s.default_value;
+  for (const auto& [k, v] : c.parameters.items()) base[k] = v;
+  if (t.contains("parameters"))
+    for (const auto& [k, v] : t["parameters"].items()) base[k] = v;
+  std::vector<json> out;
+  const json extra = explicit_points.empty() ? json::array({json::object()}) : explicit_points;
+  for (const auto& sp : cartesian(sweep))
+    for (const auto& e : extra) {
+      json p = base;
+      for (const auto& [k, v] : sp.items()) p[k] = v;
+      for (const auto& [k, v] : e.items()) p[k] = v;
+      for (const auto& [k, v] : overrides.items()) {
+        if (!find_key(c.protocol->parameters, k))
+          fail("--set", k, "unknown parameter of protocol " + c.protocol->name);
+        p[k] = v;
+      }
+      for (const auto& s : c.protocol->parameters) {
+        if (p[s.key].is_null())
+          fail(c.path, "parameters." + s.key, "required (" + s.expected() + ": " + s.doc + ")");
+        s.validate(p[s.key], c.path + ": tier " + tier + ": parameters." + s.key);
+      }
+      out.push_back(p);
+    }
+  return out;
+}
+
+bool point_matches(const json& point, const json& at) {
+  for (const auto& [k, v] : at.items()) {
+    if (!point.contains(k)) return false;
+    const json& p = point[k];
+    if (p.is_number() && v.is_number()) {
+      if (std::abs(p.get<double>() - v.get<double>()) > 1e-12 * std::max(1.0, std::abs(v.get<double>())))
+        return false;
+    } else if (p != v) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace cytosol::harness

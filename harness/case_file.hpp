@@ -1,0 +1,56 @@
+#pragma once
+// A case: a JSON scene with the paper's numbers and tolerances (docs/cases.md).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/protocol.hpp"
+#include "harness/reference.hpp"
+#include "harness/schema.hpp"
+
+namespace cytosol::harness {
+
+struct Check {
+  std::string name;
+  std::string measure;
+  json at = json::object();  // the point's parameters it applies to
+  std::string reference;     // an entry of reference/*.json
+  std::optional<double> rel, abs, n_sigma;
+  std::optional<std::pair<double, double>> bounds;  // from the check or the reference
+  std::string why;
+  std::string xfail;  // non-empty: a known miss, with its reason
+};
+
+struct Case {
+  std::string path;
+  std::string name, title, source, notes;
+  const ProtocolSpec* protocol = nullptr;
+  std::vector<std::string> effects;
+  json parameters = json::object();
+  json sweep = json::object();
+  json points = json::array();
+  json tiers = json::object();
+  json assumed = json::array();
+  std::vector<Check> checks;
+};
+
+// Top-level keys of a case file, for the parser and the docs.
+struct TopKey {
+  std::string key, type, doc;
+  bool required;
+};
+const std::vector<TopKey>& case_keys();
+const std::vector<TopKey>& check_keys();
+
+// Parses and validates; throws CaseError naming the file, the key and what was expected.
+Case load_case(const std::string& path, const References& refs);
+Case parse_case(const json& doc, const std::string& path, const References& refs);
+
+// The parameter points a tier runs, each fully resolved (defaults, case, tier,
+// sweep, then `overrides`) and validated.
+std::vector<json> resolve_points(const Case& c, const std::string& tier, const json& overrides);
+
+// True when every key of `at` has the same value in `point`.
+bool point_matches(const json& point, const json& at);
+
+}  // namespace cytosol::harness

@@ -1,0 +1,128 @@
+#include "harness/checks.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace cytosol::harness {
+
+std::string to_string(Status s) {
+  switch (s) {
+    case Status::pass: return "PASS";
+    case Status::fail: return "FAIL";
+    case Status::error: return "ERROR";
+    case Status::skip: return "SKIP";
+    case Status::xfail: return "XFAIL";
+    case Status::xpass: return "XPASS";
+  }
+  return "?";
+}
+
+bool within_tolerance(double m, double r, double rel, double abs) {
+  return std::isfinite(m) && std::abs(m - r) <= abs + rel * std::abs(r);
+}
+
+bool within_sigma(double m, double r, double stderr_m, double n_sigma) {
+  return std::isfinite(m) && std::isfinite(stderr_m) && std::abs(m - r) <= n_sigma * stderr_m;
+}
+
+bool within_bounds(double m, double lo, double hi) { return std::isfinite(m) && m >= lo && m <= hi; }
+
+namespace {
+std::string unit_of(const Case& c, const std::string& measure) {
+  for (const auto& m : c.protocol->measures)
+    if (m.name == measure) return m.unit;
+  return "";
+}
+
+CheckResult evaluate_one(const Check& k, const CheckResult& base, const json& point,
+                         const References& refs) {
+  CheckResult r = base;
+  const json& measured = point["measured"];
+  if (!measured.contains(k.measure) || !measured[k.measure].is_number()) {
+    r.status = Status::error;
+    r.detail = "the run did not produce " + k.measure;
+    return r;
+  }
+  const double m = measured[k.measure].get<double>();
+  r.measured = m;
+  bool ok = true;
+  if (k.bounds) {
+    ok = within_bounds(m, k.bounds->first, k.bounds->second);
+  }
+  if (!k.reference.empty() && refs.at(k.reference).contains("value")) {
+    const double ref = refs.at(k.reference)["value"].get<double>();
+    r.reference = ref;
+    if (k.rel || k.abs) ok = ok && within_tolerance(m, ref, k.rel.value_or(0), k.abs.value_or(0));
+    if (k.n_sigma) {
+      const std::string se = k.measure + "_stderr";
+      const double s = measured.contains(se) ? measured[se].get<double>() : NAN;
+      ok = ok && within_sigma(m, ref, s, *k.n_sigma);
+    }
+  }
+  if (k.xfail.empty())
+    r.status = ok ? Status::pass : Status::fail;
+  else
+    r.status = ok ? Status::xpass : Status::xfail;
+  return r;
+}
+}  // namespace
+
+std::vector<CheckResult> evaluate_checks(const Case& c, const References& refs, const json& points) {
+  std::vector<CheckResult> out;
+  for (const auto& k : c.checks) {
+    CheckResult base;
+    base.name = k.name;
+    base.measure = k.measure;
+    base.reference_name = k.reference;
+    base.unit = unit_of(c, k.measure);
+    base.why = k.why;
+    base.xfail = k.xfail;
+    base.rel = k.rel;
+    base.abs = k.abs;
+    base.n_sigma = k.n_sigma;
+    base.bounds = k.bounds;
+    base.at = k.at;
+    bool any = false;
+    for (const auto& p : points) {
+      if (!point_matches(p["parameters"], k.at)) continue;
+      any = true;
+      CheckResult r = evaluate_one(k, base, p, refs);
+      if (k.at.empty() && points.size() > 1) r.at = p["parameters"];
+      out.push_back(r);
+    }
+    if (!any) {
+      base.status = Status::skip;
+      base.detail = "its point is not part of this tier";
+      out.push_back(base);
+    }
+  }
+  return out;
+}
+
+Status overall(const std::vector<CheckResult>& checks) {
+  Status s = Status::pass;
+  for (const auto& c : checks) {
+    if (c.status == Status::error) return Status::error;
+    if (c.status == Status::fail || c.status == Status::xpass) s = Status::fail;
+  }
+  return s;
+}
+
+json to_json(const CheckResult& r) {
+  json j = {{"name", r.name}, {"measure", r.measure}, {"unit", r.unit}, {"status", to_string(r.status)},
+            {"pass", r.status == Status::pass}, {"why", r.why}};
+  auto opt = [&](const char* key, const std::optional<double>& v) { j[key] = v ? json(*v) : json(); };
+  opt("measured", r.measured);
+  opt("reference", r.reference);
+  opt("rel", r.rel);
+  opt("abs", r.abs);
+  opt("n_sigma", r.n_sigma);
+  if (r.bounds) j["bounds"] = {r.bounds->first, r.bounds->second};
+  if (!r.reference_name.empty()) j["reference_name"] = r.reference_name;
+  if (!r.at.empty()) j["at"] = r.at;
+  if (!r.xfail.empty()) j["xfail"] = r.xfail;
+  if (!r.detail.empty()) j["detail"] = r.detail;
+  return j;
+}
+
+}  // namespace cytosol::harness

@@ -1,0 +1,36 @@
+#pragma once
+// The one comparison rule (DESIGN.md "Tolerances and statuses"), written once.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/case_file.hpp"
+
+namespace cytosol::harness {
+
+enum class Status { pass, fail, error, skip, xfail, xpass };
+std::string to_string(Status s);
+
+// |m - r| <= abs + rel |r|
+bool within_tolerance(double measured, double reference, double rel, double abs);
+// |m - r| <= n_sigma * stderr
+bool within_sigma(double measured, double reference, double stderr_m, double n_sigma);
+bool within_bounds(double measured, double lo, double hi);
+
+struct CheckResult {
+  std::string name, measure, reference_name, unit, why, xfail;
+  json at;
+  std::optional<double> measured, reference, rel, abs, n_sigma;
+  std::optional<std::pair<double, double>> bounds;
+  Status status = Status::skip;
+  std::string detail;
+};
+
+// Evaluates every check against the measured points (each {"parameters", "measured"}).
+// A check whose point did not run in this tier is SKIP.
+std::vector<CheckResult> evaluate_checks(const Case& c, const References& refs, const json& points);
+// Overall status of a run: error > fail/xpass > pass (skip and xfail do not fail a run).
+Status overall(const std::vector<CheckResult>& checks);
+json to_json(const CheckResult& r);
+
+}  // namespace cytosol::harness

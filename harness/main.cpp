@@ -1,0 +1,141 @@
+// cytosol: cases in, measurements and checks out.
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "harness/case_file.hpp"
+#include "harness/docs.hpp"
+#include "harness/runner.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using namespace cytosol::harness;
+
+const std::string kSource = CYTOSOL_SOURCE_DIR;
+
+int usage() {
+  std::cerr << "usage:\n"
+               "  cytosol list [CASES_DIR]\n"
+               "  cytosol validate CASE.json...\n"
+               "  cytosol run CASE.json [--tier quick|full] [--out DIR] [--set key=value]... "
+               "[--label NAME] [--quiet]\n"
+               "  cytosol compare RESULTS_DIR [--cases DIR]\n"
+               "  cytosol schema        (the case format's key tables, for docs/cases.md)\n";
+  return 2;
+}
+
+std::vector<fs::path> case_files(const std::string& dir) {
+  std::vector<fs::path> files;
+  for (const auto& f : fs::directory_iterator(dir))
+    if (f.path().extension() == ".json") files.push_back(f.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+int list(const std::string& dir) {
+  const References refs(kSource + "/reference");
+  int code = 0;
+  for (const auto& f : case_files(dir)) {
+    try {
+      const Case c = load_case(f.string(), refs);
+      std::cout << c.name << "  [" << c.protocol->name << "]  tiers:";
+      for (const auto& [t, spec] : c.tiers.items()) {
+        (void)spec;
+        std::cout << " " << t << " (" << resolve_points(c, t, json::object()).size() << " points)";
+      }
+      std::cout << "\n    " << c.title << " — " << c.source << "\n";
+    } catch (const CaseError& e) {
+      std::cout << f.stem().string() << "  INVALID: " << e.what() << "\n";
+      code = 2;
+    }
+  }
+  return code;
+}
+
+int validate(const std::vector<std::string>& paths) {
+  const References refs(kSource + "/reference");
+  int code = 0;
+  for (const auto& p : paths) {
+    try {
+      const Case c = load_case(p, refs);
+      std::size_t n = 0;
+      for (const auto& [t, spec] : c.tiers.items()) (void)spec, n += resolve_points(c, t, json::object()).size();
+      std::cout << p << ": valid (" << c.checks.size() << " checks, " << n << " points over all tiers)\n";
+    } catch (const CaseError& e) {
+      std::cerr << "cytosol: " << e.what() << "\n";
+      code = 2;
+    }
+  }
+  return code;
+}
+
+// --set key=value: the value is read as JSON (numbers, true/false), else as a string.
+json parse_value(const std::string& text) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error&) {
+    return text;
+  }
+}
+
+int run(const std::vector<std::string>& args) {
+  RunOptions o;
+  std::string path;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw CaseError(a + ": expected a value after it");
+      return args[++i];
+    };
+    if (a == "--tier") {
+      o.tier = next();
+      if (o.tier != "quick" && o.tier != "full") throw CaseError("--tier: expected quick or full, got " + o.tier);
+    } else if (a == "--out") {
+      o.out_dir = next();
+    } else if (a == "--label") {
+      o.label = next();
+    } else if (a == "--quiet") {
+      o.progress = false;
+    } else if (a == "--set") {
+      const std::string kv = next();
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) throw CaseError("--set " + kv + ": expected key=value");
+      o.overrides[kv.substr(0, eq)] = parse_value(kv.substr(eq + 1));
+    } else if (path.empty() && a.rfind("--", 0) != 0) {
+      path = a;
+    } else {
+      throw CaseError(a + ": unknown option");
+    }
+  }
+  if (path.empty()) return usage();
+  return run_case(path, kSource + "/reference", o);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) return usage();
+  const std::string cmd = args[0];
+  args.erase(args.begin());
+  try {
+    if (cmd == "list") return list(args.empty() ? kSource + "/cases" : args[0]);
+    if (cmd == "validate") return args.empty() ? usage() : validate(args);
+    if (cmd == "run") return run(args);
+    if (cmd == "schema") {
+      std::cout << case_format_markdown();
+      return 0;
+    }
+    if (cmd == "compare") {
+      if (args.empty()) return usage();
+      std::string cases = kSource + "/cases";
+      if (args.size() == 3 && args[1] == "--cases") cases = args[2];
+      return compare_results(args[0], cases, kSource + "/reference");
+    }
+  } catch (const CaseError& e) {
+    std::cerr << "cytosol: " << e.what() << "\n";
+    return 2;
+  }
+  return usage();
+}

@@ -1,0 +1,33 @@
+#include "harness/progress.hpp"
+
+#include <cstdio>
+
+namespace cytosol::harness {
+namespace {
+constexpr double kQuietFor_s = 3.0;
+constexpr double kEvery_s = 5.0;
+}  // namespace
+
+void Progress::begin(std::int64_t total_steps) {
+  total_ = total_steps;
+  start_ = last_ = Clock::now();
+}
+
+void Progress::update(std::int64_t step) {
+  if (!enabled_) return;
+  const auto now = Clock::now();
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  if (elapsed < kQuietFor_s || std::chrono::duration<double>(now - last_).count() < kEvery_s)
+    return;
+  last_ = now;
+  const double rate = step / elapsed;
+  if (total_ > 0)
+    std::fprintf(stderr, "  %s step %lld/%lld, %.0f steps/s, %.0f s left (at most)\n", label_.c_str(),
+                 static_cast<long long>(step), static_cast<long long>(total_), rate,
+                 (total_ - step) / rate);
+  else
+    std::fprintf(stderr, "  %s step %lld, %.0f steps/s\n", label_.c_str(),
+                 static_cast<long long>(step), rate);
+}
+
+}  // namespace cytosol::harness

@@ -1,0 +1,69 @@
+#pragma once
+// A protocol is one computational experiment (a viscometer, the tweezers, ...).
+// It declares its parameters, the effects it can build and what it measures;
+// it runs one parameter point and returns the measurements. One registration
+// line per protocol in protocols/registry.cpp.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "harness/progress.hpp"
+#include "harness/schema.hpp"
+
+namespace cytosol::harness {
+
+// The resolved parameters of one point, already validated against the specs.
+class Params {
+ public:
+  Params(json values, std::vector<std::string> effects)
+      : values_(std::move(values)), effects_(std::move(effects)) {}
+  double num(const std::string& key) const { return values_.at(key).get<double>(); }
+  int integer(const std::string& key) const { return values_.at(key).get<int>(); }
+  bool flag(const std::string& key) const { return values_.at(key).get<bool>(); }
+  std::string str(const std::string& key) const { return values_.at(key).get<std::string>(); }
+  bool has_effect(const std::string& e) const;
+  const std::vector<std::string>& effects() const { return effects_; }
+  const json& values() const { return values_; }
+
+ private:
+  json values_;
+  std::vector<std::string> effects_;
+};
+
+struct MeasureSpec {
+  std::string name;
+  std::string unit;
+  std::string doc;
+};
+
+// What one point of a run produced.
+struct PointOutcome {
+  json measured = json::object();  // measure name -> value (and "<name>_stderr" where noisy)
+  json series = json::object();    // name -> array, for figures
+  std::vector<std::string> effects;  // the effects that were built and ran
+  std::int64_t steps = 0;
+  double fluid_node_updates = 0;  // for MLUPS
+  std::map<std::string, double> by_effect_s;
+};
+
+struct ProtocolSpec {
+  std::string name;
+  std::string doc;
+  std::vector<KeySpec> parameters;
+  std::vector<std::string> required_effects;
+  std::vector<std::string> optional_effects;
+  std::vector<MeasureSpec> measures;
+  std::function<PointOutcome(const Params&, Progress&)> run;
+};
+
+const std::vector<ProtocolSpec>& protocols();
+const ProtocolSpec* find_protocol(const std::string& name);
+
+// Thrown by a protocol when a parameter combination is impossible (exit 2).
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace cytosol::harness

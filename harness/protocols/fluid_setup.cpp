@@ -1,0 +1,45 @@
+#include "harness/protocols/fluid_setup.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace cytosol::harness {
+
+std::vector<KeySpec> fluid_parameters() {
+  return {
+      positive("grid_um", "um", 1.0, "lattice spacing (Table A1: 1 um)", 10.0),
+      positive("dt_us", "us", 0.05, "time step (Table A1: 0.05 us)", 10.0),
+      positive("viscosity_mPas", "mPa s", 1.2, "dynamic viscosity of the fluid (Table A1: 1.2)", 1e3),
+      positive("density_fg_um3", "fg/um^3", 1.0, "fluid density, 1 = 1000 kg/m^3 (Table A1)", 1e3),
+      choice("collision", {"bgk", "trt"}, "trt", "collision operator"),
+      positive("magic", "", 3.0 / 16.0, "TRT magic parameter; 3/16 puts bounce-back walls half-way", 10.0),
+      choice("precision", {"f64", "f32"}, "f64", "storage precision of the populations"),
+  };
+}
+
+std::vector<KeySpec> concat(std::vector<KeySpec> a, const std::vector<KeySpec>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+FluidSetup fluid_setup(const Params& p, const Vec3& size_um, std::array<bool, 3> walls) {
+  FluidSetup s{LatticeUnits(p.num("grid_um"), p.num("dt_us"), p.num("density_fg_um3")), {}};
+  for (int k = 0; k < 3; ++k) {
+    const double cells = size_um[k] / s.units.agrid_um;
+    if (std::abs(cells - std::round(cells)) > 1e-9 || std::round(cells) < 1) {
+      std::ostringstream m;
+      m << "box side " << size_um[k] << " um is not a whole number of grid cells of "
+        << s.units.agrid_um << " um";
+      throw BadInput(m.str());
+    }
+    s.params.n[k] = static_cast<int>(std::round(cells));
+    s.params.walls[k].present = walls[k];
+  }
+  s.params.tau = s.units.tau(p.num("viscosity_mPas"));
+  s.params.collision = p.str("collision") == "bgk" ? Collision::bgk : Collision::trt;
+  s.params.magic = p.num("magic");
+  s.params.precision = p.str("precision") == "f32" ? Precision::f32 : Precision::f64;
+  return s;
+}
+
+}  // namespace cytosol::harness

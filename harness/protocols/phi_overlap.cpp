@@ -1,0 +1,85 @@
+// The phi-overlap study of Section 5.3 (Table 3): random seedings of DPs at a
+// volume fraction in a small box, relaxed with the conservative forces only;
+// the smallest pair distance over the replications and the largest number of
+// pairs closer than 2 r_h. Pure particles: no fluid is built.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "harness/protocols/registry.hpp"
+#include "solver/particles/seeding.hpp"
+
+namespace cytosol::harness {
+namespace {
+
+PointOutcome run(const Params& p, Progress& progress) {
+  const double L = p.num("box_um"), r_h = p.num("r_h_um"), phi = p.num("phi");
+  Domain box;
+  box.length_um = Vec3::Constant(L);
+  const bool walls = p.str("boundaries") == "yz";
+  box.periodic = {true, !walls, !walls};
+  auto relax = particles::paper_relaxation(r_h);
+  // "pair": the DP's own soft sphere on the centre-to-face distance, as an ESPResSo
+  // constraint with the suspension's interaction would act; "mirror": walls.hpp.
+  if (p.str("wall_model") == "pair") relax.wall = particles::SoftSphere::paper(r_h).params();
+  const int reps = p.integer("replications");
+  const auto seed0 = static_cast<std::uint64_t>(p.integer("seed"));
+
+  double d_min = std::numeric_limits<double>::infinity();
+  std::size_t n_pairs_max = 0, converged = 0, n = 0;
+  double iterations = 0;
+  std::vector<double> d_min_each, n_pairs_each;
+  progress.begin(reps);
+  for (int r = 0; r < reps; ++r) {
+    const auto rep = particles::run_replication(box, phi, relax, seed0 + static_cast<std::uint64_t>(r));
+    d_min = std::min(d_min, rep.overlap.d_min_um);
+    n_pairs_max = std::max(n_pairs_max, rep.overlap.n_pairs);
+    converged += rep.relax.converged ? 1 : 0;
+    iterations += rep.relax.iterations;
+    n = rep.seeding.x.size();
+    d_min_each.push_back(rep.overlap.d_min_um);
+    n_pairs_each.push_back(static_cast<double>(rep.overlap.n_pairs));
+    progress.update(r + 1);
+  }
+  PointOutcome out;
+  out.effects = {"particles"};
+  out.steps = static_cast<std::int64_t>(iterations);
+  out.measured["d_min_um"] = d_min;
+  out.measured["n_pairs"] = static_cast<double>(n_pairs_max);
+  out.measured["n_particles"] = static_cast<double>(n);
+  out.measured["converged_fraction"] = static_cast<double>(converged) / reps;
+  out.measured["iterations_mean"] = iterations / reps;
+  out.series = {{"d_min_um", d_min_each}, {"n_pairs", n_pairs_each}};
+  return out;
+}
+
+}  // namespace
+
+ProtocolSpec phi_overlap_protocol() {
+  ProtocolSpec s;
+  s.name = "phi_overlap";
+  s.doc = "Random seedings relaxed with conservative forces (Section 5.3, Table 3): d_min over the "
+          "replications and the largest number of pairs closer than 2 r_h. No fluid.";
+  s.parameters = {
+      positive("phi", "", 0.5, "target volume fraction of the DPs", 0.74),
+      positive("r_h_um", "um", 0.2, "DP radius (Table 3: 0.2)", 10.0),
+      positive("box_um", "um", 2.0, "cube side (Section 5.3: 2 um, the thickness of an RBC)", 100.0),
+      choice("boundaries", {"none", "yz"}, "none", "periodic cube, or walls on the y and z faces"),
+      choice("wall_model", {"mirror", "pair"}, "mirror",
+             "DP-wall force: the pair soft sphere on the centre-wall distance (cutoff 2 r_h), or its mirror image (cutoff r_h)"),
+      integer("replications", 10, "independent random seedings", 1, 1e6),
+      integer("seed", 1, "seed of the first replication; replication r uses seed + r", 0, 1e15),
+  };
+  s.required_effects = {"particles"};
+  s.measures = {
+      {"d_min_um", "um", "smallest pair distance over all replications"},
+      {"n_pairs", "", "largest number of pairs closer than 2 r_h in any replication"},
+      {"n_particles", "", "DPs per seeding, round(phi V / (4/3 pi r_h^3))"},
+      {"converged_fraction", "", "fraction of relaxations that met the force tolerance"},
+      {"iterations_mean", "", "mean relaxation iterations"},
+  };
+  s.run = run;
+  return s;
+}
+
+}  // namespace cytosol::harness

@@ -1,0 +1,8 @@
+#pragma once
+// One line per protocol: its spec-making function.
+#include "harness/protocol.hpp"
+
+namespace cytosol::harness {
+ProtocolSpec mirrored_couette_protocol();
+ProtocolSpec phi_overlap_protocol();
+}

@@ -1,0 +1,186 @@
+#include "harness/runner.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+
+#include "harness/case_file.hpp"
+#include "harness/checks.hpp"
+#include "harness/io/atomic_file.hpp"
+#include "solver/scene/scene.hpp"
+
+namespace cytosol::harness {
+namespace {
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+json cost_json(double wall_s, std::int64_t steps, double node_updates,
+               const std::map<std::string, double>& by_effect) {
+  json j = {{"wall_s", wall_s}, {"steps", steps}, {"by_effect_s", by_effect}};
+  j["mlups"] = node_updates > 0 && wall_s > 0 ? json(node_updates / wall_s / 1e6) : json();
+  return j;
+}
+
+void print_checks(const std::string& name, const std::vector<CheckResult>& checks) {
+  for (const auto& c : checks) {
+    std::printf("  %-6s %-40s", to_string(c.status).c_str(), c.name.c_str());
+    if (c.measured) std::printf(" measured %.5g", *c.measured);
+    if (c.reference) std::printf(" reference %.5g", *c.reference);
+    if (c.bounds) std::printf(" bounds [%.5g, %.5g]", c.bounds->first, c.bounds->second);
+    if (!c.unit.empty()) std::printf(" %s", c.unit.c_str());
+    if (!c.at.empty()) std::printf("  at %s", c.at.dump().c_str());
+    if (!c.detail.empty()) std::printf("  (%s)", c.detail.c_str());
+    std::printf("\n");
+  }
+  std::printf("%s: %zu checks\n", name.c_str(), checks.size());
+}
+
+std::string result_path(const std::string& dir, const std::string& name, const std::string& tier,
+                        const std::string& label) {
+  return dir + "/" + name + "." + tier + (label.empty() ? "" : "." + label) + ".json";
+}
+
+int exit_code(Status s) { return s == Status::pass ? 0 : s == Status::error ? 3 : 1; }
+
+}  // namespace
+
+std::string commit_id() {
+  const std::string cmd = std::string("git -C \"") + CYTOSOL_SOURCE_DIR +
+                          "\" describe --always --dirty --abbrev=12 2>/dev/null";
+  std::string out;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[128];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out.empty() ? "unknown" : out;
+}
+
+int run_case(const std::string& case_path, const std::string& reference_dir, const RunOptions& o) {
+  Case c;
+  std::vector<json> points;
+  try {
+    const References refs(reference_dir);
+    c = load_case(case_path, refs);
+    points = resolve_points(c, o.tier, o.overrides);
+  } catch (const CaseError& e) {
+    std::cerr << "cytosol: " << e.what() << "\n";
+    return 2;
+  }
+  const References refs(reference_dir);
+  json result = {{"case", c.name},         {"title", c.title},       {"source", c.source},
+                 {"tier", o.tier},         {"protocol", c.protocol->name},
+                 {"commit", commit_id()},  {"date", utc_now()},      {"assumed", c.assumed},
+                 {"overrides", o.overrides}};
+  if (!o.label.empty()) result["label"] = o.label;
+  json done = json::array();
+  std::set<std::string> effects;
+  double total_wall = 0, total_updates = 0;
+  std::int64_t total_steps = 0;
+  std::map<std::string, double> total_by_effect;
+  std::string error;
+  int code = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    Progress progress(c.name + " [" + std::to_string(i + 1) + "/" + std::to_string(points.size()) + "]",
+                      o.progress);
+    const auto t0 = std::chrono::steady_clock::now();
+    PointOutcome out;
+    try {
+      out = c.protocol->run(Params(points[i], c.effects), progress);
+    } catch (const BadInput& e) {
+      std::cerr << "cytosol: " << c.path << ": point " << points[i].dump() << ": " << e.what() << "\n";
+      return 2;
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "cytosol: " << c.path << ": point " << points[i].dump() << ": " << e.what() << "\n";
+      return 2;
+    } catch (const Unstable& e) {
+      error = std::string("unstable: ") + e.what();
+      code = 3;
+    } catch (const std::exception& e) {
+      error = std::string("error: ") + e.what();
+      code = 3;
+    }
+    if (code) {
+      std::cerr << "cytosol: " << c.name << ": " << error << "\n";
+      break;
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    effects.insert(out.effects.begin(), out.effects.end());
+    total_wall += wall;
+    total_steps += out.steps;
+    total_updates += out.fluid_node_updates;
+    for (const auto& [k, v] : out.by_effect_s) total_by_effect[k] += v;
+    done.push_back({{"parameters", points[i]},
+                    {"measured", out.measured},
+                    {"series", out.series},
+                    {"effects", out.effects},
+                    {"cost", cost_json(wall, out.steps, out.fluid_node_updates, out.by_effect_s)}});
+  }
+  auto checks = evaluate_checks(c, refs, done);
+  Status status = code ? Status::error : overall(checks);
+  json jc = json::array();
+  for (const auto& k : checks) jc.push_back(to_json(k));
+  result["effects"] = effects;
+  result["points"] = done;
+  result["checks"] = jc;
+  result["cost"] = cost_json(total_wall, total_steps, total_updates, total_by_effect);
+  result["status"] = to_string(status);
+  if (!error.empty()) result["error"] = error;
+  const std::string path = result_path(o.out_dir, c.name, o.tier, o.label);
+  write_atomically(path, [&](std::ostream& s) { s << result.dump(1) << "\n"; });
+  print_checks(c.name, checks);
+  std::printf("%s: %s in %.1f s -> %s\n", c.name.c_str(), to_string(status).c_str(), total_wall,
+              path.c_str());
+  return code ? code : exit_code(status);
+}
+
+int compare_results(const std::string& results_dir, const std::string& cases_dir,
+                    const std::string& reference_dir) {
+  namespace fs = std::filesystem;
+  int worst = 0;
+  try {
+    const References refs(reference_dir);
+    for (const auto& f : fs::directory_iterator(results_dir)) {
+      if (f.path().extension() != ".json") continue;
+      std::ifstream in(f.path());
+      json r = json::parse(in);
+      const std::string case_path = cases_dir + "/" + r.at("case").get<std::string>() + ".json";
+      if (!fs::exists(case_path)) {
+        std::printf("%s: its case %s no longer exists\n", f.path().c_str(), case_path.c_str());
+        continue;
+      }
+      const Case c = load_case(case_path, refs);
+      auto checks = evaluate_checks(c, refs, r.at("points"));
+      Status status = r.contains("error") ? Status::error : overall(checks);
+      json jc = json::array();
+      for (const auto& k : checks) jc.push_back(to_json(k));
+      if (r["status"] != to_string(status))
+        std::printf("%s: status %s -> %s\n", f.path().c_str(), r["status"].get<std::string>().c_str(),
+                    to_string(status).c_str());
+      r["checks"] = jc;
+      r["status"] = to_string(status);
+      write_atomically(f.path().string(), [&](std::ostream& s) { s << r.dump(1) << "\n"; });
+      print_checks(c.name, checks);
+      worst = std::max(worst, exit_code(status));
+    }
+  } catch (const CaseError& e) {
+    std::cerr << "cytosol: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "cytosol: compare: " << e.what() << "\n";
+    return 2;
+  }
+  return worst;
+}
+
+}  // namespace cytosol::harness

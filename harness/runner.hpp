@@ -1,0 +1,25 @@
+#pragma once
+// `cytosol run`: a case and a tier in, a checked result file out.
+#include <string>
+
+#include "harness/schema.hpp"
+
+namespace cytosol::harness {
+
+struct RunOptions {
+  std::string tier = "quick";
+  std::string out_dir = "results";
+  json overrides = json::object();  // --set key=value
+  std::string label;                // names a variant: results/<case>.<tier>.<label>.json
+  bool progress = true;
+};
+
+// Exit status: 0 all checks pass, 1 a check failed, 2 bad input, 3 unstable.
+int run_case(const std::string& case_path, const std::string& reference_dir, const RunOptions& o);
+// `cytosol compare`: re-diffs stored results against the current cases and references.
+int compare_results(const std::string& results_dir, const std::string& cases_dir,
+                    const std::string& reference_dir);
+
+std::string commit_id();
+
+}  // namespace cytosol::harness

@@ -1,0 +1,180 @@
+"""What the report says: the blocks of each section, built from the result sets."""
+
+from collections import Counter
+from datetime import datetime, timezone
+
+import accuracy
+import compare
+import figures
+import plotting
+from blocks import Heading, Image, Link, Para, Report, Table
+from names import axis_label, difference, is_number, number, seconds, settings
+from results import STATUSES, varying
+
+COUNT_LABELS = {"PASS": "passed", "FAIL": "failed", "XFAIL": "expected failures (XFAIL)",
+                "XPASS": "unexpected passes (XPASS, count as failures)", "SKIP": "skipped", "ERROR": "errors"}
+MAX_ROWS = 200  # longer lists of regressions are cut, with a note saying how many were left out
+
+
+def anchor(result):
+    return "result-" + result.name.replace(".", "-")
+
+
+def summary_counts(results):
+    """{label: value} of the summary table, in order."""
+    statuses = Counter(c.get("status") for r in results for c in r.checks)
+    counts = {"cases": len({r.case for r in results}), "result files": len(results),
+              "checks": sum(statuses.values())}
+    counts.update({label: statuses[s] for s, label in COUNT_LABELS.items()})
+    counts["runs that errored"] = sum(r.status == "ERROR" for r in results)
+    counts["total wall time"] = seconds(sum(r.cost.get("wall_s") or 0 for r in results))
+    counts["total steps"] = sum(r.cost.get("steps") or 0 for r in results)
+    return counts
+
+
+def _statuses(checks):
+    """'19 PASS, 2 SKIP' in the order of STATUSES."""
+    counts = Counter(c.get("status") for c in checks)
+    return ", ".join(f"{counts[s]} {s}" for s in STATUSES if counts[s]) or "none"
+
+
+def summary(results):
+    rows = [[k, str(v)] for k, v in summary_counts(results).items()]
+    overview = [[Link(r.name, anchor(r)), r.data.get("title", ""), r.status, _statuses(r.checks),
+                 seconds(r.cost.get("wall_s"))] for r in results]
+    return [Heading("Summary"), Table(["", "count"], rows, id="summary")], \
+        [Heading("Cases"), Table(["result", "reproduces", "status", "checks", "wall time"], overview,
+                                 id="overview")]
+
+
+def _row_of(f):
+    change = difference(f.new, f.old) if is_number(f.new) and is_number(f.old) else ""
+    return [f.result, f.kind, f.what, settings(f.at), number(f.old), number(f.new), change, f.limit]
+
+
+def regressions(findings, baseline_dir):
+    out = [Heading("Regressions")]
+    if baseline_dir is None:
+        return out + [Para("No baseline given, so nothing was compared (report.py ... --baseline OLD_RESULTS_DIR).",
+                           "note")]
+    out.append(Para(f"Against the baseline {baseline_dir}: a measured value is flagged when it moved by more than "
+                    f"{compare.TOLERANCE_FRACTION:g} of its check's tolerance ({compare.UNCHECKED_REL:g} relative "
+                    f"when no check covers it), a check when its status flipped, a result when its wall time grew "
+                    f"by more than {compare.COST_GROWTH:.0%} (from at least {compare.COST_FLOOR_S:g} s).", "note"))
+    if not findings:
+        return out + [Para("None: every result agrees with the baseline.", "good")]
+    out.append(Para(f"{len(findings)} regression(s).", "bad"))
+    rows = [_row_of(f) for f in findings[:MAX_ROWS]]
+    out.append(Table(["result", "kind", "what", "at", "old", "new", "change", "threshold"], rows, id="regressions"))
+    if len(findings) > MAX_ROWS:
+        out.append(Para(f"... and {len(findings) - MAX_ROWS} more.", "note"))
+    return out
+
+
+def model_changes(results):
+    out = [Heading("Model changes")]
+    pairs = compare.variants(results)
+    if not pairs:
+        return out + [Para("No labelled variants among the results (cytosol run ... --label NAME).", "note")]
+    out.append(Para(f"Each measure of a variant against its base, at the point where it moved most; flagged when it "
+                    f"moved by more than {compare.MODEL_CHANGE_FRACTION:g} of the check tolerance "
+                    f"({compare.UNCHECKED_REL:g} relative when unchecked).", "note"))
+    for base, variant in pairs:
+        rows = [[m.measure, settings(m.at), number(m.old), number(m.new), difference(m.new, m.old),
+                 f"{m.limit:.3g}", f"{n} of {total}", "moved" if n else ""]
+                for m, n, total in compare.worst_by_measure(compare.variant_moves(base, variant))]
+        out += [Heading(f"{variant.label}: {variant.name} against {base.name}", 3),
+                Para(f"Overrides: {settings(variant.data.get('overrides', {})) or 'none'}."),
+                Table(["measure", "at", "base", variant.label, "difference", "threshold", "points moved", ""], rows,
+                      id=f"variant-{variant.name}")]
+    return out
+
+
+def _paper(c):
+    if c.get("reference") is not None:
+        return number(c["reference"])
+    return f"[{number(c['bounds'][0])}, {number(c['bounds'][1])}]" if c.get("bounds") else "–"
+
+
+def _difference(c):
+    m, ref, bounds = c.get("measured"), c.get("reference"), c.get("bounds")
+    if is_number(ref):
+        return difference(m, ref)
+    if bounds and is_number(m):
+        return "inside" if bounds[0] <= m <= bounds[1] else difference(m, bounds[0] if m < bounds[0] else bounds[1])
+    return "–"
+
+
+def _tolerance(c):
+    parts = [f"rel {number(c['rel'])}" if c.get("rel") else "", f"abs {number(c['abs'])}" if c.get("abs") else "",
+             f"{number(c['n_sigma'])} σ" if c.get("n_sigma") else "",
+             f"bounds [{number(c['bounds'][0])}, {number(c['bounds'][1])}]" if c.get("bounds") else ""]
+    return " + ".join(p for p in parts if p) or "–"
+
+
+def checks_table(result, refs):
+    shown = varying(result)
+    rows = []
+    for c in result.checks:
+        name = c.get("reference_name", "")
+        source = f"{name} ({refs.where(name)})" if name and refs.where(name) else name
+        why = " ".join(x for x in (c.get("why", ""), f"XFAIL: {c['xfail']}." if c.get("xfail") else "",
+                                   f"({c['detail']})" if c.get("detail") else "") if x)
+        at = {k: v for k, v in (c.get("at") or {}).items() if k in shown}
+        rows.append([c.get("name", c.get("measure", "")), settings(at), number(c.get("measured")), _paper(c),
+                     c.get("unit", ""), _difference(c), _tolerance(c), c.get("status", ""), source, why])
+    headers = ["check", "at", "measured", "paper", "unit", "difference", "tolerance", "status", "reference", "why"]
+    return Table(headers, rows, id=f"checks-{result.name}")
+
+
+def cost_table(result):
+    cost = result.cost
+    wall = cost.get("wall_s") or 0
+    rows = [["wall time", seconds(cost.get("wall_s"))], ["steps", number(cost.get("steps"))],
+            ["MLUPS", number(cost.get("mlups"), 3)], ["points", str(len(result.points))]]
+    for effect, s in sorted((cost.get("by_effect_s") or {}).items(), key=lambda kv: -kv[1]):
+        rows.append([f"time in {effect}", seconds(s) + (f" ({100 * s / wall:.0f}%)" if wall else "")])
+    return Table(["", "value"], rows)
+
+
+def result_section(result, refs, out_dir):
+    d = result.data
+    out = [Heading(f"{result.name}: {d.get('title', '')}", 2, anchor(result)),
+           Para(f"Reproduces: {d.get('source', 'no source given')}. Protocol {d.get('protocol', '?')}, effects "
+                f"{', '.join(d.get('effects', []))}; tier {result.tier}; commit {d.get('commit', '?')}, "
+                f"{d.get('date', '?')}."),
+           Para(f"Status: {result.status}.", "good" if result.status == "PASS" else "bad")]
+    if d.get("overrides"):
+        out.append(Para(f"Overrides: {settings(d['overrides'])}.", "note"))
+    if d.get("error"):
+        out.append(Para(d["error"], "bad"))
+    out += [Heading("Checks against the paper", 3), checks_table(result, refs), Heading("Assumptions", 3)]
+    assumed = [[a.get("key", ""), number(a.get("value")), a.get("why", "")] for a in d.get("assumed", [])]
+    out.append(Table(["parameter", "value", "why"], assumed) if assumed else Para("None.", "note"))
+    out += [Heading("Cost", 3), cost_table(result)]
+    study = accuracy.study(result)
+    if study:
+        png = f"{result.name}.accuracy_cost.png"
+        plotting.save(out_dir / png, lambda fig: accuracy.plot(study, fig), accuracy.SIZE)
+        out += [Heading("Accuracy against cost", 3), Para(accuracy.sentence(study)),
+                Image(png, f"{axis_label(study.error).capitalize()} against wall time for every point of the sweep "
+                           f"({', '.join(study.knobs)}); black: the Pareto front, star: the cheapest within tolerance.")]
+    drawn = figures.draw_case(result, refs, out_dir)
+    if drawn:
+        out.append(Heading("Figures", 3))
+    for f in drawn:
+        out.append(Image(f.png, f.caption) if f.png else Para(f"{f.caption} Not drawn: {f.note}.", "note"))
+    return out
+
+
+def build(results, refs, out_dir, results_dir, findings=None, baseline_dir=None):
+    """The whole report as a blocks.Report."""
+    when = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    commits = sorted({r.data.get("commit", "?") for r in results})
+    report = Report("cytosol: reproduction report")
+    report.add(Para(f"Results from {results_dir} ({', '.join(commits) or 'no results'}), written {when}."))
+    counts, overview = summary(results)
+    report.add(*counts, *regressions(findings or [], baseline_dir), *overview, *model_changes(results))
+    for r in results:
+        report.add(*result_section(r, refs, out_dir))
+    return report

@@ -1,0 +1,31 @@
+"""Optical tweezers, stretching (Section 6.1, Table A6): the cell's diameters against the force."""
+
+from figures import figure
+from plotting import groups, need, paper_points
+from names import axis_label
+from results import points_frame
+
+F_TEXT = 0.192  # nN: the force at which Section 6.1 gives diameter ranges
+
+
+@figure("rbc_stretching",
+        caption="Axial d_a and transversal d_t diameters against the stretching force; open squares: Table A6 "
+                "(phi = 0.5), bars: the ranges Section 6.1 gives at 0.192 nN.")
+def diameters(result, refs, fig):
+    f = points_frame(result)
+    need(f, "force_nN", "d_a_um", "d_t_um")
+    ax = fig.subplots()
+    for label, g in groups(f, ["phi"]):
+        g = g.sort_values("force_nN")
+        for measure, marker in (("d_a_um", "o"), ("d_t_um", "v")):
+            ax.plot(g["force_nN"], g[measure], "-", marker=marker, label=f"{measure[:3]} {label}".strip())
+    for measure in ("d_a_um", "d_t_um"):
+        paper_points(ax, refs, rf"tableA6\.F([\d.]+)\.{measure}", f"paper: {measure[:3]} (Table A6)",
+                     marker="s" if measure == "d_a_um" else "v")
+        lo_hi = refs.bounds(f"text.stretch.F{F_TEXT}.{measure}")
+        if lo_hi:
+            ax.errorbar([F_TEXT], [sum(lo_hi) / 2], yerr=[[(lo_hi[1] - lo_hi[0]) / 2]], color="tab:red",
+                        capsize=5, lw=2)
+    ax.set_xlabel(axis_label("force_nN"))
+    ax.set_ylabel("diameter (µm)")
+    ax.legend(fontsize=8)

@@ -1,0 +1,39 @@
+#pragma once
+// Immersed boundary via dissipative coupling (IB-DC, Section 3): each coupled
+// point feels F = -gamma (v - u(x)), u interpolated trilinearly from the fluid
+// of the previous step; -F is spread back onto the same 8 nodes with the same
+// weights, so the momentum the points gain the fluid loses, exactly.
+// gamma is the bare friction (nN s/m = fg/us), as in ESPResSo's LB coupling.
+#include <cstddef>
+#include <vector>
+
+#include "solver/fluid/fluid.hpp"
+#include "solver/scene/effect.hpp"
+#include "solver/units/units.hpp"
+
+namespace cytosol {
+
+class FrictionCoupling final : public Effect {
+ public:
+  FrictionCoupling(Fluid& fluid, const LatticeUnits& units) : fluid_(fluid), units_(units) {}
+  // Couples world.points[set] with friction gamma_fg_us.
+  void couple(std::size_t set, double gamma_fg_us);
+
+  std::string_view name() const override { return "coupling"; }
+  void add_forces(World& w) override;
+  // An explicit friction step relaxes v - u by gamma dt / m per step; it stays
+  // monotone (no overshoot) for gamma dt / m < 1, the bound used here.
+  double dt_bound_us(const World& w) const override;
+
+ private:
+  struct Coupled {
+    std::size_t set;
+    double gamma;
+  };
+  Fluid& fluid_;
+  LatticeUnits units_;
+  std::vector<Coupled> coupled_;
+  std::vector<Vec3> x_lb_, u_lb_, f_lb_;  // scratch, reused every step
+};
+
+}  // namespace cytosol

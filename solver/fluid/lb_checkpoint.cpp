@@ -1,0 +1,60 @@
+// Checkpoint: a one-line text header naming the lattice, then the raw arrays
+// (native byte order) in node order, so a restart is bit-exact on the same machine.
+#include <istream>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "solver/fluid/lb_fluid.hpp"
+
+namespace cytosol {
+namespace {
+
+template <class T>
+std::string header(const FluidParams& p, bool odd_next) {
+  std::ostringstream h;
+  h << "cytosol-fluid-d3q19 v1 " << p.n[0] << ' ' << p.n[1] << ' ' << p.n[2] << ' '
+    << (sizeof(T) == sizeof(double) ? "f64" : "f32") << ' ' << (odd_next ? "odd" : "even");
+  return h.str();
+}
+
+}  // namespace
+
+template <class T>
+void LbFluid<T>::save(std::ostream& out) const {
+  out << header<T>(params_, odd_next_) << '\n';
+  const std::streamsize bytes = sizeof(T) * box_.nodes();
+  out.write(reinterpret_cast<const char*>(rates_.body), sizeof(rates_.body));
+  for (int a = 0; a < force_array; ++a) out.write(reinterpret_cast<const char*>(arrays_[a]), bytes);
+  if (!out) throw std::runtime_error("fluid: writing the checkpoint failed");
+}
+
+template <class T>
+void LbFluid<T>::load(std::istream& in) {
+  std::string line;
+  std::getline(in, line);
+  const bool odd = line == header<T>(params_, true);
+  if (!odd && line != header<T>(params_, false))
+    throw std::runtime_error("fluid: checkpoint header '" + line.substr(0, 80) +
+                             "' does not match this lattice ('" + header<T>(params_, false) +
+                             "' or odd)");
+  const std::streamsize bytes = sizeof(T) * box_.nodes();
+  in.read(reinterpret_cast<char*>(rates_.body), sizeof(rates_.body));
+  for (int a = 0; a < force_array; ++a) in.read(reinterpret_cast<char*>(arrays_[a]), bytes);
+  if (!in) throw std::runtime_error("fluid: the checkpoint is truncated");
+  odd_next_ = odd;
+  for (int row = 0; row < box_.rows(); ++row) {
+    if (row_forced_[row] == 0) continue;
+    for (int a = force_array; a < arrays; ++a)
+      for (std::int64_t n = box_.row_start(row); n < box_.row_start(row + 1); ++n) arrays_[a][n] = 0;
+    row_forced_[row] = 0;
+  }
+}
+
+template void LbFluid<double>::save(std::ostream&) const;
+template void LbFluid<float>::save(std::ostream&) const;
+template void LbFluid<double>::load(std::istream&);
+template void LbFluid<float>::load(std::istream&);
+
+}  // namespace cytosol

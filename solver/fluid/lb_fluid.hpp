@@ -1,0 +1,81 @@
+#pragma once
+// The D3Q19 lattice behind the Fluid contract, one implementation templated on
+// the storage type (double or float).
+//
+// Streaming is the AA pattern (Bailey et al. 2009): a single population array,
+// updated in place, alternating two sweeps.
+//  - even sweep: each node reads its own populations, collides, and writes them
+//    back in the opposite slots (f*_q into slot qbar);
+//  - odd sweep: each node reads f_q from slot qbar of its upstream node x - c_q,
+//    collides, and writes f*_q into slot q of its downstream node x + c_q.
+// Both sweeps read and write the same locations, so every cache line brought in
+// is written back without a write-allocate, one array suffices, and a node's
+// populations always live in that node's own locations (natural slots after an
+// odd sweep, swapped after an even one). Walls only enter the odd sweep, where a
+// link crossing one reads and writes the node's own slot q instead (halfway
+// bounce-back), plus the moving-wall term.
+//
+// The populations are stored as f_q - w_q (deviation from rest), which keeps
+// float storage accurate to ~1e-7 in the deviation rather than in f itself.
+#include <cstdint>
+#include <vector>
+
+#include "solver/fluid/box.hpp"
+#include "solver/fluid/collision.hpp"
+#include "solver/fluid/fluid.hpp"
+#include "solver/fluid/node_arrays.hpp"
+
+namespace cytosol {
+
+template <class T>
+class LbFluid final : public Fluid {
+ public:
+  explicit LbFluid(const FluidParams& p);
+
+  const FluidParams& params() const override { return params_; }
+  void step() override;
+  void set_body_force(const Vec3& f) override;
+  void add_force(int i, int j, int k, const Vec3& f) override;
+
+  double density(int i, int j, int k) const override;
+  Vec3 velocity(int i, int j, int k) const override;
+  Vec3 mean_velocity(int axis, int index) const override;
+  void interpolate_velocity(std::span<const Vec3> x, std::span<Vec3> u) const override;
+  void spread_force(std::span<const Vec3> x, std::span<const Vec3> F) override;
+
+  double total_mass() const override;
+  Vec3 total_momentum() const override;
+  void initialise(double rho, const Vec3& u) override;
+  void initialise_node(int i, int j, int k, double rho, const Vec3& u) override;
+  std::string health() const override;
+
+  void save(std::ostream& out) const override;
+  void load(std::istream& in) override;
+
+ private:
+  // Array numbers in the node storage.
+  static constexpr int rho_array = d3q19::Q, u_array = rho_array + 1, force_array = u_array + 3;
+  static constexpr int arrays = force_array + 3;
+
+  // Small lattices sweep on one thread: forking would cost more than the sweep.
+  bool threaded() const { return box_.nodes() >= 4096; }
+  T* population(int q) { return arrays_[q]; }
+  const T* population(int q) const { return arrays_[q]; }
+  // Slot holding population q of a node between sweeps.
+  int slot(int q) const { return odd_next_ ? d3q19::opposite(q) : q; }
+  void set_equilibrium(std::int64_t node, double rho, const Vec3& u);
+  NodeSpan<T> span(int x, int y, int z, int count);
+  void sweep_row(int row);
+  std::int64_t checked_node(int i, int j, int k) const;
+  double population_value(int q, std::int64_t node) const { return population(slot(q))[node]; }
+
+  FluidParams params_;
+  Box box_;
+  Relaxation<T> rates_;
+  NodeArrays<T> arrays_;
+  std::vector<std::uint8_t> row_forced_;  // rows whose force array holds something
+  std::vector<T> zero_row_;               // the force of a row with none
+  bool odd_next_ = false;                 // the next sweep is the odd (streaming) one
+};
+
+}  // namespace cytosol

@@ -1,0 +1,25 @@
+#pragma once
+// The trilinear stencil shared by velocity interpolation and force spreading:
+// the 8 nodes around a point and their weights, identical for both so the
+// coupling exchanges momentum exactly.
+#include <cstdint>
+
+#include "solver/core/vec.hpp"
+#include "solver/fluid/box.hpp"
+
+namespace cytosol {
+
+struct Stencil {
+  std::int64_t node[8];
+  double weight[8];  // sum to 1
+};
+
+// x in lattice coordinates (node centres at integer + 1/2). Periodic axes wrap.
+// Walled axes clamp each stencil index to the fluid nodes 0..n-1, keeping the
+// weights: between a wall and the first node centre, or beyond the wall, the whole
+// weight falls on the first layer (constant extrapolation). That keeps spreading
+// conservative (nothing is lost into the wall) and symmetric with interpolation.
+// Throws std::invalid_argument when x is not finite.
+Stencil trilinear_stencil(const Box& box, const Vec3& x);
+
+}  // namespace cytosol

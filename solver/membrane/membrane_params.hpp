@@ -1,0 +1,23 @@
+#pragma once
+// Coefficients of the OIF membrane (model-reference.md), simulation units
+// (um, us, fg: force nN, energy 1e-18 J). A term whose coefficient is 0 is skipped.
+namespace cytosol {
+
+struct MembraneParams {
+  double k_s = 0.0;     // neo-Hookean stretching, nN/um
+  double k_slin = 0.0;  // linear stretching, nN/um
+  double k_b = 0.0;     // bending, 1e-18 J
+  double k_al = 0.0;    // local area, nN/um
+  double k_ag = 0.0;    // global area, nN/um
+  double k_v = 0.0;     // volume, nN/um^2
+  double k_visc = 0.0;  // membrane viscosity (beyond the paper), nN us/um
+};
+
+// Table A2 of the paper: the RBC of Sections 6.1-6.2 and the sphere of 5.2.2.
+constexpr MembraneParams paper_rbc_params() { return {0.009, 0.0, 0.007, 0.09, 0.9, 0.9, 0.0}; }
+constexpr MembraneParams paper_sphere_params() { return {2.0, 0.0, 2.0, 2.0, 2.0, 2.0, 0.0}; }
+
+// Throws std::invalid_argument naming the coefficient when one is negative or not finite.
+void validate(const MembraneParams& p);
+
+}  // namespace cytosol

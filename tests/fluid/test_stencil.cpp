@@ -1,0 +1,90 @@
+// The trilinear stencil shared by interpolation and spreading.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "solver/fluid/stencil.hpp"
+#include "tests/fluid/fluid_cases.hpp"
+
+namespace {
+
+using namespace cytosol;
+
+FluidParams walled_box() {
+  FluidParams p;
+  p.n = {6, 5, 7};
+  p.walls[2].present = true;
+  return p;
+}
+
+TEST(Stencil, WeightsSumToOneEverywhere) {
+  const Box box(walled_box());
+  for (const Vec3& x : {Vec3(0.5, 0.5, 0.5), Vec3(-0.3, 5.2, 0.1), Vec3(6.7, 2.5, 7.4),
+                        Vec3(13.1, -9.9, -2.0)}) {
+    const Stencil s = trilinear_stencil(box, x);
+    double sum = 0;
+    for (int c = 0; c < 8; ++c) {
+      sum += s.weight[c];
+      EXPECT_GE(s.node[c], 0);
+      EXPECT_LT(s.node[c], box.nodes());
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-15) << x.transpose();
+  }
+}
+
+TEST(Stencil, ClampsToTheFirstLayerAtAWall) {
+  const Box box(walled_box());
+  for (double z : {0.3, 0.0, -0.4}) {  // between the wall and node 0's centre, or beyond
+    const Stencil s = trilinear_stencil(box, Vec3(2.5, 1.5, z));  // on a node centre in x, y
+    double on_first_layer = 0;
+    for (int c = 0; c < 8; ++c)
+      if (s.node[c] == box.node(2, 1, 0)) on_first_layer += s.weight[c];
+    EXPECT_NEAR(on_first_layer, 1.0, 1e-15) << z;
+  }
+}
+
+TEST(Stencil, RejectsNonFinitePoints) {
+  const Box box(walled_box());
+  EXPECT_THROW(trilinear_stencil(box, Vec3(1.0, std::nan(""), 2.0)), std::invalid_argument);
+}
+
+// u = A x + b, set node by node, is reproduced exactly between node centres,
+// and periodic images of a point see the same velocity.
+TEST(Interpolation, ExactForALinearFieldAwayFromWalls) {
+  FluidParams p = walled_box();
+  auto fluid = make_fluid(p);
+  Mat3 A;
+  A << 1e-3, -2e-3, 5e-4, 3e-4, 1e-3, -1e-3, 2e-3, 4e-4, -5e-4;
+  const Vec3 b(1e-3, -1e-3, 2e-3);
+  const auto& n = p.n;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i)
+        fluid->initialise_node(i, j, k, 1.0, A * Vec3(i + 0.5, j + 0.5, k + 0.5) + b);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> within(0.5, 1.0);
+  std::vector<Vec3> x, image;
+  for (int s = 0; s < 50; ++s) {
+    // Within the node centres 0.5 .. n - 0.5 on every axis: no wrap, no clamp.
+    const Vec3 at(0.5 + (n[0] - 1) * (within(rng) - 0.5) * 2, 0.5 + (n[1] - 1) * (within(rng) - 0.5) * 2,
+                  0.5 + (n[2] - 1) * (within(rng) - 0.5) * 2);
+    x.push_back(at);
+    image.push_back(at + Vec3(-2.0 * n[0], 3.0 * n[1], 0.0));
+  }
+  std::vector<Vec3> u(x.size()), u_image(x.size());
+  fluid->interpolate_velocity(x, u);
+  fluid->interpolate_velocity(image, u_image);
+  for (std::size_t s = 0; s < x.size(); ++s) {
+    EXPECT_LT((u[s] - (A * x[s] + b)).norm(), 1e-15) << x[s].transpose();
+    EXPECT_LT((u_image[s] - u[s]).norm(), 1e-15) << x[s].transpose();
+  }
+}
+
+TEST(Interpolation, RejectsSpansOfUnequalSize) {
+  auto fluid = make_fluid(walled_box());
+  std::vector<Vec3> x(3, Vec3::Constant(1.0)), u(2);
+  EXPECT_THROW(fluid->interpolate_velocity(x, u), std::invalid_argument);
+  EXPECT_THROW(fluid->spread_force(x, u), std::invalid_argument);
+}
+
+}  // namespace

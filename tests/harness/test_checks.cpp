@@ -1,0 +1,56 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "harness/checks.hpp"
+
+using namespace cytosol::harness;
+
+TEST(Tolerance, IsAbsPlusRelTimesReference) {
+  EXPECT_TRUE(within_tolerance(1.0099, 1.0, 0.01, 0.0));
+  EXPECT_FALSE(within_tolerance(1.0101, 1.0, 0.01, 0.0));
+  EXPECT_TRUE(within_tolerance(1.0101, 1.0, 0.01, 0.0002));
+  EXPECT_TRUE(within_tolerance(-0.9901, -1.0, 0.01, 0.0));  // |r| for negative references
+  EXPECT_FALSE(within_tolerance(0.0, 0.0 + 1e-9, 0.0, 0.0));
+  EXPECT_TRUE(within_tolerance(0.0, 0.0, 0.0, 0.0));
+}
+
+TEST(Tolerance, NonFiniteNeverPasses) {
+  EXPECT_FALSE(within_tolerance(NAN, 1.0, 1e9, 1e9));
+  EXPECT_FALSE(within_tolerance(INFINITY, 1.0, 1e9, 1e9));
+  EXPECT_FALSE(within_bounds(NAN, -1e9, 1e9));
+  EXPECT_FALSE(within_sigma(1.0, 1.0, NAN, 3));
+}
+
+TEST(Tolerance, BoundsAreInclusive) {
+  EXPECT_TRUE(within_bounds(14.2, 14.2, 14.25));
+  EXPECT_TRUE(within_bounds(14.25, 14.2, 14.25));
+  EXPECT_FALSE(within_bounds(14.26, 14.2, 14.25));
+}
+
+TEST(Tolerance, SigmaUsesTheStandardError) {
+  EXPECT_TRUE(within_sigma(1.2, 1.0, 0.1, 2.0));
+  EXPECT_FALSE(within_sigma(1.21, 1.0, 0.1, 2.0));
+}
+
+TEST(Statuses, XfailAndXpassAndSkip) {
+  std::vector<CheckResult> r(3);
+  r[0].status = Status::pass;
+  r[1].status = Status::xfail;
+  r[2].status = Status::skip;
+  EXPECT_EQ(overall(r), Status::pass);
+  r[1].status = Status::xpass;  // an XPASS counts as a failure until the case is updated
+  EXPECT_EQ(overall(r), Status::fail);
+  r[2].status = Status::error;
+  EXPECT_EQ(overall(r), Status::error);
+}
+
+TEST(Points, MatchOnEveryKeyOfAt) {
+  const json p = {{"dt_us", 0.05}, {"collision", "trt"}};
+  EXPECT_TRUE(point_matches(p, json::object()));
+  EXPECT_TRUE(point_matches(p, {{"dt_us", 0.05}}));
+  EXPECT_TRUE(point_matches(p, {{"dt_us", 0.05000000000000001}}));
+  EXPECT_FALSE(point_matches(p, {{"dt_us", 0.1}}));
+  EXPECT_FALSE(point_matches(p, {{"collision", "bgk"}}));
+  EXPECT_FALSE(point_matches(p, {{"grid_um", 1.0}}));
+}
