@@ -1,7 +1,10 @@
 // One lattice step (fused stream-collide, forcing, fields) against the memory
 // roofline: MLUPS, effective GB/s at 19 populations read and written per node
-// (304 B in double, 152 in float), and that as a fraction of STREAM triad.
+// (304 B in double, 152 in float), and that as a fraction of STREAM triad
+// measured in the same process.
 #include <benchmark/benchmark.h>
+
+#include <chrono>
 
 #include "bench/roofline.hpp"
 #include "solver/fluid/fluid.hpp"
@@ -21,14 +24,16 @@ void BM_FluidStep(benchmark::State& state) {
   fluid->set_body_force({1e-6, 0, 0});
   const double roofline_gbs = cytosol::bench::stream_triad_gbs();
   for (int warm = 0; warm < 2; ++warm) fluid->step();
-  for (auto _ : state) fluid->step();
 
-  const double nodes = double(fluid->nodes());
-  const double bytes = nodes * 19 * 2 * (state.range(1) / 8);
-  using benchmark::Counter;
-  state.counters["MLUPS"] = Counter(nodes * 1e-6, Counter::kIsIterationInvariantRate);
-  state.counters["GB/s"] = Counter(bytes * 1e-9, Counter::kIsIterationInvariantRate);
-  state.counters["roofline"] = Counter(bytes * 1e-9 / roofline_gbs, Counter::kIsIterationInvariantRate);
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) fluid->step();
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+
+  const double updates = double(fluid->nodes()) * state.iterations();
+  const double gbs = updates * 19 * 2 * (state.range(1) / 8) * 1e-9 / elapsed.count();
+  state.counters["MLUPS"] = updates * 1e-6 / elapsed.count();
+  state.counters["GB/s"] = gbs;
+  state.counters["roofline"] = gbs / roofline_gbs;
 }
 
 // Arguments: nodes per axis, storage bits, walls on z.

@@ -17,7 +17,8 @@ namespace {
 constexpr std::int64_t elements = std::int64_t{1} << 25;
 
 struct Arrays {
-  std::unique_ptr<double[]> a{new double[elements]}, b{new double[elements]}, c{new double[elements]};
+  std::unique_ptr<double[]> a{new double[elements]}, b{new double[elements]},
+      c{new double[elements]};
   Arrays() {
     // First touch with the schedule of the sweeps.
 #pragma omp parallel for schedule(static)
@@ -31,7 +32,7 @@ struct Arrays {
   }
   void triad(double s) {
     double* __restrict out = a.get();
-    const double *__restrict x = b.get(), *__restrict y = c.get();
+    const double* __restrict x = b.get(), * __restrict y = c.get();
 #pragma omp parallel for simd schedule(static)
     for (std::int64_t i = 0; i < elements; ++i) out[i] = x[i] + s * y[i];
   }

@@ -124,6 +124,17 @@ Check parse_check(const json& j, std::size_t i, const Case& c, const References&
   if (j.contains("bounds")) k.bounds = read_bounds(j["bounds"], at + "bounds");
   const bool ref_bounds = !k.reference.empty() && refs.at(k.reference).contains("bounds");
   if (ref_bounds && !k.bounds) k.bounds = read_bounds(refs.at(k.reference)["bounds"], at + "reference");
+  k.along = get_string(j, "along", c.path, at);
+  k.order = get_string(j, "order", c.path, at);
+  if (!k.along.empty() || !k.order.empty()) {
+    if (!find_key(c.protocol->parameters, k.along))
+      fail(c.path, at + "along", "expected a parameter of protocol " + c.protocol->name);
+    if (k.order != "increasing" && k.order != "decreasing")
+      fail(c.path, at + "order", "expected increasing or decreasing, got \"" + k.order + "\"");
+    if (!k.reference.empty() || k.bounds || k.rel || k.abs || k.n_sigma)
+      fail(c.path, at + "order", "an ordering check takes no reference or tolerance");
+    return k;
+  }
   const bool has_tol = k.rel || k.abs || k.n_sigma;
   if (!k.bounds && k.reference.empty())
     fail(c.path, at + "reference", "a check needs a reference or bounds");
@@ -182,6 +193,9 @@ const std::vector<TopKey>& check_keys() {
       {"bounds", "[lo, hi]", "pass when lo <= m <= hi (or taken from the reference)", false},
       {"why", "string", "the reason for this tolerance (required)", true},
       {"xfail", "string", "a known miss and its reason: FAIL is reported as XFAIL", false},
+      {"along", "string", "ordering check: the parameter the matching points are sorted by", false},
+      {"order", "string", "ordering check: `increasing` or `decreasing` (strictly) along `along`",
+       false},
   };
   return keys;
 }

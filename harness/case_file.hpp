@@ -19,6 +19,9 @@ struct Check {
   std::optional<std::pair<double, double>> bounds;  // from the check or the reference
   std::string why;
   std::string xfail;  // non-empty: a known miss, with its reason
+  // An ordering check: over the matching points sorted by `along`, the measure
+  // must rise ("increasing") or fall ("decreasing") strictly.
+  std::string along, order;
 };
 
 struct Case {

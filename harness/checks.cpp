@@ -1,5 +1,6 @@
 #include "harness/checks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -65,6 +66,33 @@ CheckResult evaluate_one(const Check& k, const CheckResult& base, const json& po
     r.status = ok ? Status::xpass : Status::xfail;
   return r;
 }
+// Strictly monotone along a parameter over the matching points.
+CheckResult evaluate_order(const Check& k, CheckResult r, const std::vector<const json*>& pts) {
+  std::vector<std::pair<double, double>> xy;
+  for (const json* p : pts) {
+    const json& m = (*p)["measured"];
+    if (!m.contains(k.measure) || !m[k.measure].is_number()) {
+      r.status = Status::error;
+      r.detail = "the run did not produce " + k.measure;
+      return r;
+    }
+    xy.emplace_back((*p)["parameters"][k.along].get<double>(), m[k.measure].get<double>());
+  }
+  std::sort(xy.begin(), xy.end());
+  bool ok = xy.size() >= 2;
+  std::ostringstream seq;
+  for (std::size_t i = 0; i < xy.size(); ++i) {
+    seq << (i ? ", " : "") << k.along << " " << xy[i].first << ": " << xy[i].second;
+    if (i > 0) ok = ok && (k.order == "increasing" ? xy[i].second > xy[i - 1].second
+                                                    : xy[i].second < xy[i - 1].second);
+  }
+  r.detail = k.order + " along " + k.along + " (" + seq.str() + ")";
+  if (xy.size() < 2) r.detail = "fewer than two points in this tier";
+  r.status = xy.size() < 2 ? Status::skip
+             : k.xfail.empty() ? (ok ? Status::pass : Status::fail)
+                               : (ok ? Status::xpass : Status::xfail);
+  return r;
+}
 }  // namespace
 
 std::vector<CheckResult> evaluate_checks(const Case& c, const References& refs, const json& points) {
@@ -82,18 +110,22 @@ std::vector<CheckResult> evaluate_checks(const Case& c, const References& refs, 
     base.n_sigma = k.n_sigma;
     base.bounds = k.bounds;
     base.at = k.at;
-    bool any = false;
-    for (const auto& p : points) {
-      if (!point_matches(p["parameters"], k.at)) continue;
-      any = true;
-      CheckResult r = evaluate_one(k, base, p, refs);
-      if (k.at.empty() && points.size() > 1) r.at = p["parameters"];
-      out.push_back(r);
-    }
-    if (!any) {
+    std::vector<const json*> matching;
+    for (const auto& p : points)
+      if (point_matches(p["parameters"], k.at)) matching.push_back(&p);
+    if (matching.empty()) {
       base.status = Status::skip;
       base.detail = "its point is not part of this tier";
       out.push_back(base);
+    } else if (!k.order.empty()) {
+      out.push_back(evaluate_order(k, base, matching));
+    } else {
+      for (const json* p : matching) {
+        CheckResult r = evaluate_one(k, base, *p, refs);
+        // A check over several points says which point each result judged.
+        if (matching.size() > 1) r.at = (*p)["parameters"];
+        out.push_back(r);
+      }
     }
   }
   return out;

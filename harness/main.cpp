@@ -6,6 +6,7 @@
 
 #include "harness/case_file.hpp"
 #include "harness/docs.hpp"
+#include "harness/mesh_command.hpp"
 #include "harness/runner.hpp"
 
 namespace {
@@ -21,6 +22,7 @@ int usage() {
                "  cytosol run CASE.json [--tier quick|full] [--out DIR] [--set key=value]... "
                "[--label NAME] [--quiet]\n"
                "  cytosol compare RESULTS_DIR [--cases DIR]\n"
+               "  cytosol mesh sphere|rbc [--nodes N] [--radius R_um] --out FILE\n"
                "  cytosol schema        (the case format's key tables, for docs/cases.md)\n";
   return 2;
 }
@@ -123,6 +125,7 @@ int main(int argc, char** argv) {
     if (cmd == "list") return list(args.empty() ? kSource + "/cases" : args[0]);
     if (cmd == "validate") return args.empty() ? usage() : validate(args);
     if (cmd == "run") return run(args);
+    if (cmd == "mesh") return mesh_command(args, std::cout, std::cerr);
     if (cmd == "schema") {
       std::cout << case_format_markdown();
       return 0;

@@ -127,6 +127,12 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
                     {"cost", cost_json(wall, out.steps, out.fluid_node_updates, out.by_effect_s)}});
   }
   auto checks = evaluate_checks(c, refs, done);
+  if (code)
+    for (auto& k : checks)
+      if (k.status == Status::skip) {
+        k.status = Status::error;
+        k.detail = "not measured: the run stopped early";
+      }
   Status status = code ? Status::error : overall(checks);
   json jc = json::array();
   for (const auto& k : checks) jc.push_back(to_json(k));

@@ -11,7 +11,6 @@ from dataclasses import dataclass
 import pandas as pd
 
 import plotting
-
 from names import axis_label, number, seconds, settings, stem
 from results import points_frame, varying
 

@@ -7,7 +7,7 @@ of the tolerance the case allows it? The thresholds are the named constants belo
 import math
 from dataclasses import dataclass, field
 
-from results import canonical, matches, varying
+from results import canonical, checked_at, matches, varying
 
 TOLERANCE_FRACTION = 0.25  # a checked measure regressed when it moved by more than this much of its check's tolerance
 UNCHECKED_REL = 1e-6  # an unchecked measure regressed when it moved by more than this, relative to its old value...
@@ -63,8 +63,8 @@ class Move:
     @property
     def share(self):
         """The change as a fraction of the limit (what 'worst' means)."""
-        if self.flagged and (math.isnan(self.old) or math.isnan(self.new)):
-            return math.inf
+        if math.isnan(self.old) or math.isnan(self.new):
+            return math.inf if self.flagged else 0.0
         return abs(self.change) / self.limit if self.limit > 0 else 0.0
 
 
@@ -84,7 +84,9 @@ def pair_points(old, new, ignore=()):
 
 
 def moves(old, new, fraction, ignore=()):
-    """A Move for every measure of every point the two results share."""
+    """A Move for every measure of every point the two results share.
+
+    The tolerance is new's checks' at the point, else old's (a variant's checks may all be skipped)."""
     out = []
     for p_old, p_new in pair_points(old, new, ignore):
         if p_new is None:
@@ -94,7 +96,7 @@ def moves(old, new, fraction, ignore=()):
         m_old, m_new = p_old.get("measured", {}), p_new.get("measured", {})
         for measure in dict.fromkeys([*m_old, *m_new]):
             a, b = _number(m_old.get(measure)), _number(m_new.get(measure))
-            tol = tolerance(new, measure, params)
+            tol = tolerance(new, measure, params) or tolerance(old, measure, p_old.get("parameters", {}))
             if tol is not None:
                 limit, basis = fraction * tol, f"{fraction:g} × check tolerance"
             else:
@@ -118,17 +120,18 @@ class Finding:
 
 
 def _check_statuses(result):
-    return {(c.get("name"), canonical(c.get("at"))): c for c in result.checks}
+    """{(name, point): (check, point)}."""
+    return {(c.get("name"), canonical(at)): (c, at) for c, at in checked_at(result)}
 
 
 def status_flips(old, new):
     before = _check_statuses(old)
     out = []
-    for key, c in _check_statuses(new).items():
-        was = before.get(key, {}).get("status")
+    for key, (c, at) in _check_statuses(new).items():
+        was = before.get(key, ({}, {}))[0].get("status")
         if was is not None and was != c.get("status"):
-            out.append(Finding(new.name, "check", c.get("name", ""), shown_at(new, c.get("at") or {}), was,
-                               c.get("status"), "status flipped"))
+            out.append(Finding(new.name, "check", c.get("name", ""), shown_at(new, at), was, c.get("status"),
+                               "status flipped"))
     return out
 
 

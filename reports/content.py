@@ -9,7 +9,7 @@ import figures
 import plotting
 from blocks import Heading, Image, Link, Para, Report, Table
 from names import axis_label, difference, is_number, number, seconds, settings
-from results import STATUSES, varying
+from results import STATUSES, checked_at
 
 COUNT_LABELS = {"PASS": "passed", "FAIL": "failed", "XFAIL": "expected failures (XFAIL)",
                 "XPASS": "unexpected passes (XPASS, count as failures)", "SKIP": "skipped", "ERROR": "errors"}
@@ -40,11 +40,13 @@ def _statuses(checks):
 
 def summary(results):
     rows = [[k, str(v)] for k, v in summary_counts(results).items()]
-    overview = [[Link(r.name, anchor(r)), r.data.get("title", ""), r.status, _statuses(r.checks),
-                 seconds(r.cost.get("wall_s"))] for r in results]
-    return [Heading("Summary"), Table(["", "count"], rows, id="summary")], \
-        [Heading("Cases"), Table(["result", "reproduces", "status", "checks", "wall time"], overview,
-                                 id="overview")]
+    return [Heading("Summary"), Table(["", "count"], rows, id="summary")]
+
+
+def cases(results):
+    rows = [[Link(r.name, anchor(r)), r.data.get("title", ""), r.status, _statuses(r.checks),
+             seconds(r.cost.get("wall_s"))] for r in results]
+    return [Heading("Cases"), Table(["result", "reproduces", "status", "checks", "wall time"], rows, id="overview")]
 
 
 def _row_of(f):
@@ -113,16 +115,15 @@ def _tolerance(c):
 
 
 def checks_table(result, refs):
-    shown = varying(result)
     rows = []
-    for c in result.checks:
+    for c, at in checked_at(result):
         name = c.get("reference_name", "")
         source = f"{name} ({refs.where(name)})" if name and refs.where(name) else name
         why = " ".join(x for x in (c.get("why", ""), f"XFAIL: {c['xfail']}." if c.get("xfail") else "",
                                    f"({c['detail']})" if c.get("detail") else "") if x)
-        at = {k: v for k, v in (c.get("at") or {}).items() if k in shown}
-        rows.append([c.get("name", c.get("measure", "")), settings(at), number(c.get("measured")), _paper(c),
-                     c.get("unit", ""), _difference(c), _tolerance(c), c.get("status", ""), source, why])
+        rows.append([c.get("name", c.get("measure", "")), settings(compare.shown_at(result, at)),
+                     number(c.get("measured")), _paper(c), c.get("unit", ""), _difference(c), _tolerance(c),
+                     c.get("status", ""), source, why])
     headers = ["check", "at", "measured", "paper", "unit", "difference", "tolerance", "status", "reference", "why"]
     return Table(headers, rows, id=f"checks-{result.name}")
 
@@ -158,7 +159,8 @@ def result_section(result, refs, out_dir):
         plotting.save(out_dir / png, lambda fig: accuracy.plot(study, fig), accuracy.SIZE)
         out += [Heading("Accuracy against cost", 3), Para(accuracy.sentence(study)),
                 Image(png, f"{axis_label(study.error).capitalize()} against wall time for every point of the sweep "
-                           f"({', '.join(study.knobs)}); black: the Pareto front, star: the cheapest within tolerance.")]
+                           f"({', '.join(study.knobs)}); black: the Pareto front, star: the cheapest within "
+                           "tolerance.")]
     drawn = figures.draw_case(result, refs, out_dir)
     if drawn:
         out.append(Heading("Figures", 3))
@@ -173,8 +175,8 @@ def build(results, refs, out_dir, results_dir, findings=None, baseline_dir=None)
     commits = sorted({r.data.get("commit", "?") for r in results})
     report = Report("cytosol: reproduction report")
     report.add(Para(f"Results from {results_dir} ({', '.join(commits) or 'no results'}), written {when}."))
-    counts, overview = summary(results)
-    report.add(*counts, *regressions(findings or [], baseline_dir), *overview, *model_changes(results))
+    report.add(*summary(results), *regressions(findings or [], baseline_dir), *cases(results),
+               *model_changes(results))
     for r in results:
         report.add(*result_section(r, refs, out_dir))
     return report

@@ -8,7 +8,7 @@ matplotlib.use("Agg")
 from matplotlib.figure import Figure  # noqa: E402
 
 from names import settings  # noqa: E402
-from results import matches, varying  # noqa: E402
+from results import matches, points_frame, varying  # noqa: E402
 
 DPI = 110
 SIZE = (6.4, 4.2)  # inches
@@ -30,11 +30,13 @@ def save(path, draw, size=SIZE):
     return True
 
 
-def need(frame, *columns):
-    """Raises Skip unless frame has every column."""
+def points_with(result, *columns):
+    """The result's points_frame; raises Skip unless it has every column."""
+    frame = points_frame(result)
     missing = [c for c in columns if c not in frame.columns]
     if missing or frame.empty:
         raise Skip(f"the result has no {', '.join(missing) or 'points'}")
+    return frame
 
 
 def groups(frame, by):

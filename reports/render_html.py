@@ -59,6 +59,7 @@ def _block(b):
 
 def render(report):
     body = "\n".join(_block(b) for b in report.blocks)
-    return (f'<!DOCTYPE html>\n<html lang="en">\n<head>\n<meta charset="utf-8">\n<title>{escape(report.title)}</title>\n'
+    return (f'<!DOCTYPE html>\n<html lang="en">\n<head>\n<meta charset="utf-8">\n'
+            f"<title>{escape(report.title)}</title>\n"
             f"<style>{STYLE}</style>\n<script>{SCRIPT}</script>\n</head>\n<body>\n"
             f"<h1>{escape(report.title)}</h1>\n{body}\n</body>\n</html>\n")

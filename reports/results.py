@@ -3,6 +3,7 @@
 import json
 import math
 import re
+from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -101,6 +102,24 @@ def matches(at, parameters):
 def canonical(d, without=()):
     """A dict as a hashable string, leaving out the keys in without."""
     return json.dumps({k: v for k, v in (d or {}).items() if k not in without}, sort_keys=True)
+
+
+def checked_at(result):
+    """[(check, the parameters of the point it judged)], in the order of result.checks.
+
+    checks.cpp evaluates a check once per point it covers, in point order, and gives each the point's
+    parameters as `at` only when the case's check has no `at`; else all carry the case's `at`. The n-th
+    of those is tied here to the n-th point that `at` covers. A skipped check keeps its `at`."""
+    out, seen = [], Counter()
+    for c in result.checks:
+        at = c.get("at") or {}
+        covered = [p["parameters"] for p in result.points if matches(at, p.get("parameters", {}))]
+        key = (c.get("name"), canonical(at))
+        if covered and c.get("status") != "SKIP":
+            at = covered[seen[key] % len(covered)]
+            seen[key] += 1
+        out.append((c, at))
+    return out
 
 
 def points_frame(result):

@@ -17,10 +17,11 @@ cytosol_area(fluid cytosol_core)
 cytosol_area(mesh cytosol_core)
 cytosol_area(membrane cytosol_mesh cytosol_scene)
 cytosol_area(particles cytosol_core cytosol_scene)
-cytosol_area(coupling cytosol_fluid cytosol_scene)
+cytosol_area(confinement cytosol_particles cytosol_mesh cytosol_scene)
+cytosol_area(coupling cytosol_fluid cytosol_units cytosol_scene)
 cytosol_area(scene cytosol_core)
 cytosol_area(external cytosol_fluid cytosol_scene)
 
 add_library(cytosol_solver INTERFACE)
 target_link_libraries(cytosol_solver INTERFACE cytosol_units cytosol_fluid cytosol_mesh
-  cytosol_membrane cytosol_particles cytosol_coupling cytosol_external cytosol_scene)
+  cytosol_membrane cytosol_particles cytosol_confinement cytosol_coupling cytosol_external cytosol_scene)

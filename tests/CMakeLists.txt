@@ -14,8 +14,18 @@ cytosol_tests(fluid cytosol_fluid cytosol_units)
 cytosol_tests(mesh cytosol_mesh)
 cytosol_tests(membrane cytosol_membrane)
 cytosol_tests(particles cytosol_particles)
+cytosol_tests(confinement cytosol_confinement)
 cytosol_tests(coupling cytosol_coupling cytosol_membrane cytosol_mesh cytosol_units)
 cytosol_tests(scene cytosol_scene)
 cytosol_tests(harness cytosol_harness)
 
 add_subdirectory(reproduction)
+
+# The Python report (label `report`): unit tests on synthetic results, and a
+# headless-Chromium check of the rendered page (skipped when Chromium is absent).
+add_test(NAME report.unit COMMAND /usr/bin/python3 -m unittest test_report test_regressions test_model_change
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/report)
+add_test(NAME report.browser COMMAND /usr/bin/python3 -m unittest test_browser
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/report)
+set_tests_properties(report.unit report.browser PROPERTIES LABELS report TIMEOUT 300)
+set_tests_properties(report.browser PROPERTIES SKIP_REGULAR_EXPRESSION "skipped=")

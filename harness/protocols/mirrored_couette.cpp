@@ -1,16 +1,10 @@
-// The mirrored Couette viscometer of Section 5.2.1 (Figure 2): stationary
-// no-slip walls at z = 0 and z = H, a force in x on the mid-plane layer, and
-// two mirrored linear profiles at steady state.
-//
-// Why eta = sigma h / (2 u_mid): the layer injects x-momentum at a rate sigma
-// per unit area (sigma = force density x layer thickness). At steady state no
-// force acts elsewhere, so the shear stress is uniform in each half and, by the
-// mirror symmetry, each wall takes half the injected momentum: eta du/dz =
-// sigma / 2. With u = 0 at the walls the profile is linear and reaches
-// u_mid = sigma h / (2 eta) at the forced layer, h = H / 2 from each wall. The
-// shear rate is u_mid / h, as the paper defines it (u / h).
+// The mirrored Couette viscometer of Section 5.2.1 (Figure 2a): stationary
+// no-slip walls at z = 0 and z = H, a force in x on the mid-plane layer of
+// fluid nodes, and two mirrored linear profiles at steady state. The estimator
+// and its derivation are in harness/measure/couette.hpp.
 #include <cmath>
 
+#include "harness/measure/couette.hpp"
 #include "harness/measure/line_fit.hpp"
 #include "harness/measure/steady_state.hpp"
 #include "harness/protocols/fluid_setup.hpp"
@@ -68,14 +62,14 @@ PointOutcome run(const Params& p, Progress& progress) {
     if (k < mid) z_lower.push_back(z), u_lower.push_back(uk);
   }
   const double shear_rate_per_us = u_mid_um_us / h;
-  out.measured["viscosity_mPas"] = sigma / (2 * shear_rate_per_us);
+  out.measured["viscosity_mPas"] = couette_viscosity(sigma, h, u_mid_um_us, u.agrid_um);
   out.measured["shear_rate_s"] = shear_rate_per_us * 1e6;
   if (z_lower.size() >= 2) {
     const LineFit fit = fit_line(z_lower, u_lower);
-    out.measured["viscosity_fit_mPas"] = sigma / (2 * fit.slope);
+    out.measured["viscosity_fit_mPas"] = couette_viscosity_from_slope(sigma, fit.slope);
     out.measured["shear_rate_fit_s"] = fit.slope * 1e6;
   }
-  out.measured["viscosity_error_rel"] = std::abs(sigma / (2 * shear_rate_per_us) - eta0) / eta0;
+  out.measured["viscosity_error_rel"] = std::abs(couette_viscosity(sigma, h, u_mid_um_us, u.agrid_um) - eta0) / eta0;
   out.measured["profile_error_rel"] = worst / std::abs(sigma / (2 * eta0) * h);
   out.measured["tau"] = fs.params.tau;
   out.measured["converged"] = ss.converged ? 1.0 : 0.0;
@@ -102,7 +96,7 @@ ProtocolSpec mirrored_couette_protocol() {
   });
   s.required_effects = {"fluid", "walls", "external"};
   s.measures = {
-      {"viscosity_mPas", "mPa s", "sigma h / (2 u_mid)"},
+      {"viscosity_mPas", "mPa s", "sigma (h - agrid/4) / (2 u_mid), harness/measure/couette.hpp"},
       {"shear_rate_s", "1/s", "u_mid / h"},
       {"viscosity_fit_mPas", "mPa s", "from the slope of a line fitted to the lower half"},
       {"shear_rate_fit_s", "1/s", "slope of the fitted line"},

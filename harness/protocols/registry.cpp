@@ -8,6 +8,9 @@ const std::vector<ProtocolSpec>& protocols() {
   static const std::vector<ProtocolSpec> all = {
       mirrored_couette_protocol(),
       phi_overlap_protocol(),
+      parallel_plates_protocol(),
+      drag_sphere_protocol(),
+      optical_tweezers_protocol(),
   };
   return all;
 }

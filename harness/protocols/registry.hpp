@@ -5,4 +5,7 @@
 namespace cytosol::harness {
 ProtocolSpec mirrored_couette_protocol();
 ProtocolSpec phi_overlap_protocol();
+ProtocolSpec parallel_plates_protocol();
+ProtocolSpec drag_sphere_protocol();
+ProtocolSpec optical_tweezers_protocol();
 }

@@ -7,7 +7,8 @@ Adding a figure is one function and one line:
         ax = fig.subplots()              # fig: a matplotlib Figure (Agg)
         ...                              # return False when there is nothing to draw
 
-A figure that lacks what it needs raises plotting.Skip (or returns False); the report says so and goes on.
+A figure that lacks what it needs raises plotting.Skip: the report says so and goes on. One that has
+nothing to show for this result (a sweep plot of a single-point tier) returns False and is left out.
 """
 
 import importlib
@@ -49,13 +50,16 @@ def figure(*cases, caption, size=SIZE):
 
 
 def draw_case(result, refs, out_dir):
-    """Every registered figure of result's case, as Drawn, written to out_dir/<result>.<figure>.png."""
+    """Every registered figure of result's case, as Drawn, written to out_dir/<result>.<figure>.png.
+
+    A figure that returned False (nothing to draw in this tier) is left out; one that raised Skip, or
+    failed on data of an unexpected shape, is kept with a note, so that the report says so."""
     drawn = []
     for spec in REGISTRY.get(result.case, []):
         png = f"{result.name}.{spec.name}.png"
         try:
-            ok = save(Path(out_dir) / png, lambda fig: spec.draw(result, refs, fig), spec.size)
-            drawn.append(Drawn(png, spec.caption) if ok else Drawn(None, spec.caption, "nothing to draw in this tier"))
+            if save(Path(out_dir) / png, lambda fig: spec.draw(result, refs, fig), spec.size):
+                drawn.append(Drawn(png, spec.caption))
         except Skip as e:
             drawn.append(Drawn(None, spec.caption, str(e)))
         except (KeyError, ValueError, TypeError, IndexError) as e:

@@ -1,9 +1,8 @@
 """A Stokes viscometer in a particle suspension (Section 5.2.2, Table 4)."""
 
 from figures import figure
-from plotting import groups, need, paper_points
 from names import axis_label
-from results import points_frame
+from plotting import groups, paper_points, points_with
 
 
 @figure("drag_in_suspension",
@@ -11,8 +10,7 @@ from results import points_frame
                 "open markers: the paper's drag (circles) and parallel-plate (squares) values (r_h = 0.5 µm, "
                 "gamma_DPD = 3).")
 def viscosity_vs_phi(result, refs, fig):
-    f = points_frame(result)
-    need(f, "phi", "viscosity_mPas")
+    f = points_with(result, "phi", "viscosity_mPas")
     ax = fig.subplots()
     for label, g in groups(f, ["r_h_um", "gamma_dpd"]):
         g = g.sort_values("phi")

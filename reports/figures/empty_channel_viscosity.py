@@ -2,9 +2,9 @@
 
 from accuracy import ERROR_FLOOR
 from figures import figure
-from plotting import Skip, each_series, groups, main_point, need, palette
 from names import axis_label, settings
-from results import points_frame, varying
+from plotting import Skip, groups, main_point, palette, points_with
+from results import varying
 
 
 @figure("empty_channel_viscosity",
@@ -29,8 +29,7 @@ def profile(result, refs, fig):
         caption="Relative viscosity error against the time step, one line per collision operator and channel "
                 "height, double precision: BGK's wall position moves with tau, TRT's does not.")
 def error_vs_dt(result, refs, fig):
-    f = points_frame(result)
-    need(f, "dt_us", "viscosity_error_rel")
+    f = points_with(result, "dt_us", "viscosity_error_rel")
     if f["dt_us"].nunique() < 2:
         return False
     if "precision" in f:

@@ -1,9 +1,8 @@
 """Suspension viscosity between parallel plates (Section 5.4, Table A5): the paper's Figure 5."""
 
 from figures import figure
-from plotting import need, palette
 from names import axis_label, number
-from results import points_frame
+from plotting import palette, points_with
 
 PHI_STYLE = {0.5: "-", 0.485: ":"}  # Figure 5: phi 0.5 solid, 0.485 dotted; others dashed
 FLUID_MPAS = 1.2  # Table A1
@@ -14,8 +13,7 @@ FLUID_MPAS = 1.2  # Table A1
                 "conservative forces only), phi 0.5 solid, 0.485 dotted; crosses: Table A5, circles: the drag "
                 "experiment of Table 4 (filled phi 0.5, open 0.485).")
 def viscosity_vs_radius(result, refs, fig):
-    f = points_frame(result)
-    need(f, "r_h_um", "viscosity_mPas")
+    f = points_with(result, "r_h_um", "viscosity_mPas")
     f["gamma_dpd"] = f.get("gamma_dpd", 0.0)
     f["phi"] = f.get("phi", 0.5)
     paper = refs.find(r"tableA5\.phi([\d.]+)\.r([\d.]+)\.g([\d.]+)\.viscosity_mPas")

@@ -1,28 +1,30 @@
 """Particle-volume fraction (Section 5.3, Table 3): overlaps left after relaxing random seedings."""
 
 from figures import figure
-from plotting import groups, need, paper_points
 from names import axis_label
-from results import points_frame
+from plotting import groups, paper_points, points_with
 
-SETUPS = {"cube_no_boundaries": ("cube, no boundaries", "s"), "cube_boundaries": ("cube, boundaries", "^"),
-          "rbc": ("RBC", "D")}
+# The `boundaries` parameter -> Table 3's column (its entries' prefix), legend name and marker.
+SETUPS = {"none": ("cube_no_boundaries", "cube, no boundaries", "s"),
+          "yz": ("cube_boundaries", "cube, boundaries", "^"),
+          "rbc": ("rbc", "RBC", "D")}
 
 
 @figure("phi_overlap", size=(10, 4.2),
         caption="Table 3: minimal particle distance d_min (left; 2 r_h dotted) and the number of overlapping "
                 "pairs n_pairs (right) after relaxation against phi, per boundary set-up; open markers: the paper.")
 def overlap(result, refs, fig):
-    f = points_frame(result)
-    need(f, "phi", "d_min_um", "n_pairs")
+    f = points_with(result, "phi", "d_min_um", "n_pairs")
     left, right = fig.subplots(1, 2)
     for label, g in groups(f, ["boundaries", "r_h_um"]):
         g = g.sort_values("phi")
         left.plot(g["phi"], g["d_min_um"], "o-", label=label or "this run")
         right.plot(g["phi"], g["n_pairs"], "o-", label=label or "this run")
-    for setup, (name, marker) in SETUPS.items():
+    present = set(f["boundaries"]) & SETUPS.keys() if "boundaries" in f else SETUPS.keys()
+    for setup, name, marker in (SETUPS[b] for b in sorted(present or SETUPS.keys())):
         for ax, measure in ((left, "d_min_um"), (right, "n_pairs")):
-            paper_points(ax, refs, rf"table3\.{setup}\.phi([\d.]+)\.{measure}", f"paper: {name}", marker=marker)
+            paper_points(ax, refs, rf"table3\.{setup}\.phi([\d.]+)\.{measure}", f"paper: {name}", marker=marker,
+                         ms=9, zorder=3)
     if "r_h_um" in f:
         left.axhline(2 * f["r_h_um"].iloc[0], color="black", ls=":", lw=1)
     for ax, measure in ((left, "d_min_um"), (right, "n_pairs")):

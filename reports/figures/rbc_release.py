@@ -3,8 +3,8 @@
 import numpy as np
 
 from figures import figure
-from plotting import each_series, palette
 from names import number
+from plotting import each_series, palette
 
 BIO_KEY = "text.tc_s.bio"
 PAPER_COLOURS = {0.0: "grey", 0.485: "black", 0.5: "tab:red"}  # Figure 6's; orange is the biological curve

@@ -1,9 +1,8 @@
 """Optical tweezers, stretching (Section 6.1, Table A6): the cell's diameters against the force."""
 
 from figures import figure
-from plotting import groups, need, paper_points
 from names import axis_label
-from results import points_frame
+from plotting import groups, paper_points, points_with
 
 F_TEXT = 0.192  # nN: the force at which Section 6.1 gives diameter ranges
 
@@ -12,8 +11,7 @@ F_TEXT = 0.192  # nN: the force at which Section 6.1 gives diameter ranges
         caption="Axial d_a and transversal d_t diameters against the stretching force; open squares: Table A6 "
                 "(phi = 0.5), bars: the ranges Section 6.1 gives at 0.192 nN.")
 def diameters(result, refs, fig):
-    f = points_frame(result)
-    need(f, "force_nN", "d_a_um", "d_t_um")
+    f = points_with(result, "force_nN", "d_a_um", "d_t_um")
     ax = fig.subplots()
     for label, g in groups(f, ["phi"]):
         g = g.sort_values("force_nN")

@@ -1,17 +1,15 @@
 """Stokes drag box sweep (Section 5.2.2): Figure 4 and the approach to the terminal velocity."""
 
 from figures import figure
-from plotting import each_series, groups, need
 from names import axis_label
-from results import points_frame
+from plotting import each_series, groups, points_with
 
 
 @figure("stokes_drag_box_sweep",
         caption="Figure 4: boundary effect (v_term - v_inf) / v_inf against R/L, one line per sphere radius R, "
                 "with the paper's Table 2 (R = 3 µm).")
 def boundary_effect(result, refs, fig):
-    f = points_frame(result)
-    need(f, "sphere_radius_um", "box_um", "boundary_effect_pct")
+    f = points_with(result, "sphere_radius_um", "box_um", "boundary_effect_pct")
     f["R_over_L"] = f["sphere_radius_um"] / f["box_um"]
     ax = fig.subplots()
     for label, g in groups(f, ["sphere_radius_um"]):

@@ -1,6 +1,7 @@
 #pragma once
 // Small fixed-size vectors shared by every area of the solver.
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
 
 namespace cytosol {
 using Vec3 = Eigen::Vector3d;

@@ -8,10 +8,13 @@
 //    density plus the force field accumulated since the previous step, which it
 //    then clears. It also refreshes the macroscopic fields rho and u, where
 //    u = (sum_i c_i f_i + F/2) / rho (the half-force correction).
-//  - the fields read by interpolate_velocity() and velocity() are those of the
-//    last step() (or of the initial equilibrium). step() computes them from the
-//    populations it collides, so after step n they describe time n - 1 with the
-//    force of step n: the coupling of step n + 1 reads the fluid one step back.
+//  - the fields read by velocity(), mean_velocity(), density() and the totals are
+//    those of the last step() (or of the initial condition). step() computes them
+//    from the populations it collides, so after step n they describe time n - 1
+//    with the force of step n.
+//  - interpolate_velocity() instead reads j / rho of the populations the next
+//    step() will collide (streamed, no half-force term), which keeps the friction
+//    coupling stable (lb_streamed_velocity.cpp).
 #include <array>
 #include <cstdint>
 #include <iosfwd>
@@ -36,7 +39,7 @@ struct FluidParams {
   std::array<int, 3> n{16, 16, 16};  // nodes per axis
   double tau = 0.68;                 // relaxation time of the shear modes, > 1/2
   Collision collision = Collision::trt;
-  double magic = 3.0 / 16.0;         // TRT: (tau+ - 1/2)(tau- - 1/2); 3/16 puts walls half-way exactly
+  double magic = 3.0 / 16.0;  // TRT: (tau+ - 1/2)(tau- - 1/2); 3/16 puts walls half-way exactly
   Precision precision = Precision::f64;
   std::array<WallPlanes, 3> walls{};  // walls normal to x, y, z
 };
@@ -50,6 +53,7 @@ class Fluid {
     return std::int64_t{n[0]} * n[1] * n[2];
   }
 
+  // Functions taking a node (i, j, k) throw std::out_of_range outside the lattice.
   virtual void step() = 0;
   // Uniform force density on every node (persistent until changed).
   virtual void set_body_force(const Vec3& f) = 0;
@@ -61,11 +65,12 @@ class Fluid {
   virtual Vec3 velocity(int i, int j, int k) const = 0;
   // Mean u over the plane `index` normal to `axis` (0, 1, 2): a flow profile sample.
   virtual Vec3 mean_velocity(int axis, int index) const = 0;
-  // Trilinear interpolation of u over the 8 nodes around each x (lattice coordinates,
-  // so node centres at integer + 1/2); periodic axes wrap, walled axes clamp to the
-  // outermost nodes: between a wall and the first node centre, and beyond the wall,
-  // a point sees (and spreads onto) that first layer only, so no force is lost in a
-  // wall. Throws std::invalid_argument for a non-finite x or spans of unequal size.
+  // Trilinear interpolation of the streamed velocity j / rho (see above) over the 8
+  // nodes around each x (lattice coordinates, so node centres at integer + 1/2);
+  // periodic axes wrap, walled axes clamp to the outermost nodes: between a wall
+  // and the first node centre, and beyond the wall, a point sees (and spreads
+  // onto) that first layer only, so no force is lost in a wall. Throws
+  // std::invalid_argument for a non-finite x or spans of unequal size.
   virtual void interpolate_velocity(std::span<const Vec3> x, std::span<Vec3> u) const = 0;
   // Spreads each force F (lattice units) onto the same 8 nodes with the same weights.
   virtual void spread_force(std::span<const Vec3> x, std::span<const Vec3> F) = 0;

@@ -14,7 +14,7 @@ namespace {
 template <class T>
 std::string header(const FluidParams& p, bool odd_next) {
   std::ostringstream h;
-  h << "cytosol-fluid-d3q19 v1 " << p.n[0] << ' ' << p.n[1] << ' ' << p.n[2] << ' '
+  h << "cytosol-fluid-d3q19 v2 " << p.n[0] << ' ' << p.n[1] << ' ' << p.n[2] << ' '
     << (sizeof(T) == sizeof(double) ? "f64" : "f32") << ' ' << (odd_next ? "odd" : "even");
   return h.str();
 }
@@ -24,9 +24,11 @@ std::string header(const FluidParams& p, bool odd_next) {
 template <class T>
 void LbFluid<T>::save(std::ostream& out) const {
   out << header<T>(params_, odd_next_) << '\n';
-  const std::streamsize bytes = sizeof(T) * box_.nodes();
   out.write(reinterpret_cast<const char*>(rates_.body), sizeof(rates_.body));
-  for (int a = 0; a < force_array; ++a) out.write(reinterpret_cast<const char*>(arrays_[a]), bytes);
+  for (int q = 0; q < d3q19::Q; ++q)
+    out.write(reinterpret_cast<const char*>(population(q)), sizeof(T) * box_.sites());
+  for (int a = 0; a < force_array; ++a)
+    out.write(reinterpret_cast<const char*>(arrays_[a]), sizeof(T) * box_.nodes());
   if (!out) throw std::runtime_error("fluid: writing the checkpoint failed");
 }
 
@@ -39,17 +41,15 @@ void LbFluid<T>::load(std::istream& in) {
     throw std::runtime_error("fluid: checkpoint header '" + line.substr(0, 80) +
                              "' does not match this lattice ('" + header<T>(params_, false) +
                              "' or odd)");
-  const std::streamsize bytes = sizeof(T) * box_.nodes();
   in.read(reinterpret_cast<char*>(rates_.body), sizeof(rates_.body));
-  for (int a = 0; a < force_array; ++a) in.read(reinterpret_cast<char*>(arrays_[a]), bytes);
+  for (int q = 0; q < d3q19::Q; ++q)
+    in.read(reinterpret_cast<char*>(population(q)), sizeof(T) * box_.sites());
+  for (int a = 0; a < force_array; ++a)
+    in.read(reinterpret_cast<char*>(arrays_[a]), sizeof(T) * box_.nodes());
   if (!in) throw std::runtime_error("fluid: the checkpoint is truncated");
   odd_next_ = odd;
-  for (int row = 0; row < box_.rows(); ++row) {
-    if (row_forced_[row] == 0) continue;
-    for (int a = force_array; a < arrays; ++a)
-      for (std::int64_t n = box_.row_start(row); n < box_.row_start(row + 1); ++n) arrays_[a][n] = 0;
-    row_forced_[row] = 0;
-  }
+  streamed_field_valid_ = false;
+  for (int row = 0; row < box_.rows(); ++row) clear_force(row);
 }
 
 template void LbFluid<double>::save(std::ostream&) const;

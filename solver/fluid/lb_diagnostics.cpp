@@ -56,37 +56,48 @@ Vec3 LbFluid<T>::mean_velocity(int axis, int index) const {
 }
 
 template <class T>
+typename LbFluid<T>::Fault LbFluid<T>::fault(std::int64_t node) const {
+  const std::int64_t site = box_.site_of(node);
+  for (int q = 0; q < d3q19::Q; ++q)
+    if (!std::isfinite(population(q)[site])) return Fault::population;
+  const T rho = arrays_[rho_array][node];
+  if (!(std::isfinite(rho) && rho > 0)) return Fault::density;
+  double u2 = 0;
+  for (int a = 0; a < 3; ++a) u2 += double(arrays_[u_array + a][node]) * arrays_[u_array + a][node];
+  return u2 <= max_mach * max_mach * d3q19::cs2 ? Fault::none : Fault::mach;
+}
+
+template <class T>
+std::string LbFluid<T>::describe(Fault what, std::int64_t node) const {
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << "fluid: ";
+  if (what == Fault::population) {
+    int q = 0;
+    while (std::isfinite(population_value(q, node))) ++q;
+    msg << "non-finite population f_" << q << " = " << population_value(q, node);
+  } else if (what == Fault::density) {
+    msg << "density rho = " << arrays_[rho_array][node] << " is not positive and finite";
+  } else {
+    double u2 = 0;
+    for (int a = 0; a < 3; ++a)
+      u2 += double(arrays_[u_array + a][node]) * arrays_[u_array + a][node];
+    msg << "Mach number |u|/cs = " << std::sqrt(u2 / d3q19::cs2) << " above " << max_mach;
+  }
+  const auto& n = box_.n();
+  msg << " at node (" << node % n[0] << ", " << node / n[0] % n[1] << ", "
+      << node / (std::int64_t{n[0]} * n[1]) << ")";
+  return msg.str();
+}
+
+template <class T>
 std::string LbFluid<T>::health() const {
-  const T* rho = arrays_[rho_array];
-  const T *ux = arrays_[u_array], *uy = arrays_[u_array + 1], *uz = arrays_[u_array + 2];
-  const double max_u2 = max_mach * max_mach * d3q19::cs2;
-  auto bad = [&](std::int64_t n) {
-    bool finite = std::isfinite(rho[n]) && rho[n] > 0;
-    for (int q = 0; q < d3q19::Q; ++q) finite = finite && std::isfinite(population(q)[n]);
-    return !finite || !(double(ux[n]) * ux[n] + double(uy[n]) * uy[n] + double(uz[n]) * uz[n] <= max_u2);
-  };
   std::int64_t first = std::numeric_limits<std::int64_t>::max();
 #pragma omp parallel for schedule(static) if (threaded()) reduction(min : first)
   for (std::int64_t n = 0; n < box_.nodes(); ++n)
-    if (n < first && bad(n)) first = n;
+    if (n < first && fault(n) != Fault::none) first = n;
   if (first == std::numeric_limits<std::int64_t>::max()) return {};
-
-  const auto& size = box_.n();
-  std::ostringstream msg;
-  msg.precision(6);
-  for (int q = 0; q < d3q19::Q && msg.tellp() == 0; ++q)
-    if (!std::isfinite(population_value(q, first)))
-      msg << "fluid: non-finite population f_" << q << " = " << population_value(q, first);
-  if (msg.tellp() == 0 && !(std::isfinite(rho[first]) && rho[first] > 0))
-    msg << "fluid: density rho = " << rho[first] << " is not positive and finite";
-  if (msg.tellp() == 0) {
-    const double u = std::sqrt(double(ux[first]) * ux[first] + double(uy[first]) * uy[first] +
-                               double(uz[first]) * uz[first]);
-    msg << "fluid: Mach number |u|/cs = " << u / std::sqrt(d3q19::cs2) << " above " << max_mach;
-  }
-  msg << " at node (" << first % size[0] << ", " << first / size[0] % size[1] << ", "
-      << first / (std::int64_t{size[0]} * size[1]) << ")";
-  return msg.str();
+  return describe(fault(first), first);
 }
 
 template double LbFluid<double>::total_mass() const;

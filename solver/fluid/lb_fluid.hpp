@@ -13,7 +13,9 @@
 // populations always live in that node's own locations (natural slots after an
 // odd sweep, swapped after an even one). Walls only enter the odd sweep, where a
 // link crossing one reads and writes the node's own slot q instead (halfway
-// bounce-back), plus the moving-wall term.
+// bounce-back), plus the moving-wall term. Each row is swept as one vector run;
+// its two end nodes see their true (wrapped or bounced) x-links through the
+// ghost sites of Box, filled before and emptied after the row (lb_step.cpp).
 //
 // The populations are stored as f_q - w_q (deviation from rest), which keeps
 // float storage accurate to ~1e-7 in the deviation rather than in f itself.
@@ -53,29 +55,52 @@ class LbFluid final : public Fluid {
   void load(std::istream& in) override;
 
  private:
-  // Array numbers in the node storage.
-  static constexpr int rho_array = d3q19::Q, u_array = rho_array + 1, force_array = u_array + 3;
-  static constexpr int arrays = force_array + 3;
+  // Array numbers in the per-node storage (the populations are per site).
+  static constexpr int rho_array = 0, u_array = 1, force_array = 4, arrays = 7;
 
   // Small lattices sweep on one thread: forking would cost more than the sweep.
   bool threaded() const { return box_.nodes() >= 4096; }
-  T* population(int q) { return arrays_[q]; }
-  const T* population(int q) const { return arrays_[q]; }
+  T* population(int q) { return populations_[q]; }
+  const T* population(int q) const { return populations_[q]; }
   // Slot holding population q of a node between sweeps.
   int slot(int q) const { return odd_next_ ? d3q19::opposite(q) : q; }
   void set_equilibrium(std::int64_t node, double rho, const Vec3& u);
-  NodeSpan<T> span(int x, int y, int z, int count);
+  // Where the next sweep reads population q of row (y, z): slot, site of its
+  // first node (later nodes follow), and moving-wall term. The end nodes' x-links
+  // are extrapolated into the ghost sites (see sweep_row).
+  struct RunLinks {
+    int slot[d3q19::Q];
+    std::int64_t site[d3q19::Q];
+    double shift[d3q19::Q];
+  };
+  RunLinks run_links(int y, int z) const;
+  NodeSpan<T> row_span(int y, int z);
   void sweep_row(int row);
+  void clear_force(int row);
   std::int64_t checked_node(int i, int j, int k) const;
-  double population_value(int q, std::int64_t node) const { return population(slot(q))[node]; }
+  double population_value(int q, std::int64_t node) const {
+    return population(slot(q))[box_.site_of(node)];
+  }
+  // Velocity j / rho of the populations the next sweep will collide at a node
+  // (streamed, before any force of the coming step): what the coupling reads.
+  Vec3 streamed_velocity(int x, int y, int z) const;
+  // The same for every node, kept until the populations change (when many points ask).
+  const double* streamed_velocity_field(int axis) const;
+  // What is wrong at a node, checked cheaply; described in words by describe().
+  enum class Fault { none, population, density, mach };
+  Fault fault(std::int64_t node) const;
+  std::string describe(Fault fault, std::int64_t node) const;
 
   FluidParams params_;
   Box box_;
   Relaxation<T> rates_;
-  NodeArrays<T> arrays_;
-  std::vector<std::uint8_t> row_forced_;  // rows whose force array holds something
-  std::vector<T> zero_row_;               // the force of a row with none
-  bool odd_next_ = false;                 // the next sweep is the odd (streaming) one
+  NodeArrays<T> populations_;                   // deviations f_q - w_q, by site
+  NodeArrays<T> arrays_;                        // fields and forces, by node
+  std::vector<std::uint8_t> row_forced_;        // rows whose force array holds something
+  std::vector<T> zero_row_;                     // the force of a row with none
+  bool odd_next_ = false;                       // the next sweep is the odd (streaming) one
+  mutable std::vector<double> streamed_field_;  // by axis, then node
+  mutable bool streamed_field_valid_ = false;
 };
 
 }  // namespace cytosol

@@ -1,54 +1,98 @@
-// The fused stream-collide sweep (AA pattern, see lb_fluid.hpp).
+// The fused stream-collide sweep (AA pattern, see lb_fluid.hpp), one row at a time.
 #include <algorithm>
+#include <array>
 
 #include "solver/fluid/lb_fluid.hpp"
 
 namespace cytosol {
+namespace {
 
-// The nodes x .. x + count - 1 of row (y, z), with the locations this sweep reads
-// and writes. In the odd sweep these must not cross a periodic seam or change
-// which links are bounced: sweep_row() cuts each row at both ends for that.
+// An end node of a row whose true x-link differs from the row's extrapolated one:
+// the ghost (or own) location the vector run uses stands in for the true one.
 template <class T>
-NodeSpan<T> LbFluid<T>::span(int x, int y, int z, int count) {
-  using d3q19::Q;
-  NodeSpan<T> s;
-  const std::int64_t node = box_.node(x, y, z);
-  for (int q = 0; q < Q; ++q) {
+struct EndLink {
+  T* run;     // where the run reads and writes
+  T* actual;  // the true location of the link
+  T shift;    // true moving-wall term minus the run's
+};
+
+}  // namespace
+
+template <class T>
+typename LbFluid<T>::RunLinks LbFluid<T>::run_links(int y, int z) const {
+  RunLinks r;
+  const std::int64_t site = box_.site(0, y, z);
+  for (int q = 0; q < d3q19::Q; ++q) {
     if (!odd_next_) {
-      s.pop[q] = population(q) + node;
-      s.shift[q] = T(0);
+      r.slot[q] = q;
+      r.site[q] = site;
+      r.shift[q] = 0;
       continue;
     }
-    const PullLink link = box_.pull(x, y, z, q);
-    s.pop[q] = link.bounced ? population(q) + node : population(d3q19::opposite(q)) + link.node;
-    s.shift[q] = T(link.shift);
+    const PullLink link = box_.row_pull(0, y, z, q);
+    r.slot[q] = link.bounced ? q : d3q19::opposite(q);
+    r.site[q] = link.bounced ? site : link.site;
+    r.shift[q] = link.shift;
   }
+  return r;
+}
+
+// The whole row (y, z) as one run, with the locations this sweep reads and writes.
+template <class T>
+NodeSpan<T> LbFluid<T>::row_span(int y, int z) {
+  NodeSpan<T> s;
+  const RunLinks links = run_links(y, z);
+  for (int q = 0; q < d3q19::Q; ++q) {
+    s.pop[q] = population(links.slot[q]) + links.site[q];
+    s.shift[q] = T(links.shift[q]);
+  }
+  const std::int64_t node = box_.node(0, y, z);
   const bool forced = row_forced_[node / box_.n()[0]] != 0;
   for (int a = 0; a < 3; ++a) {
     s.force[a] = forced ? arrays_[force_array + a] + node : zero_row_.data();
     s.u[a] = arrays_[u_array + a] + node;
   }
   s.rho = arrays_[rho_array] + node;
-  s.count = count;
+  s.count = box_.n()[0];
   return s;
 }
 
 template <class T>
 void LbFluid<T>::sweep_row(int row) {
   const int nx = box_.n()[0], y = row % box_.n()[1], z = row / box_.n()[1];
-  if (!odd_next_ || nx == 1) {
-    collide(span(0, y, z, nx), rates_);
-  } else {
-    // The end nodes are where x-links wrap or bounce; the interior is uniform.
-    collide(span(0, y, z, 1), rates_);
-    if (nx > 2) collide(span(1, y, z, nx - 2), rates_);
-    collide(span(nx - 1, y, z, 1), rates_);
+  const NodeSpan<T> run = row_span(y, z);
+  if (!odd_next_) {
+    collide(run, rates_);
+    clear_force(row);
+    return;
   }
-  if (row_forced_[row] != 0) {
-    for (int a = force_array; a < force_array + 3; ++a)
-      std::fill(arrays_[a] + box_.row_start(row), arrays_[a] + box_.row_start(row + 1), T(0));
-    row_forced_[row] = 0;
+  // Only links whose upstream node lies off the row's ends: 5 at each end, or all
+  // 10 x-links of a row one node long.
+  std::array<EndLink<T>, 10> ends;
+  int count = 0;
+  for (int x : {0, nx - 1}) {
+    for (int q = 0; q < d3q19::Q; ++q) {
+      const int from = x - d3q19::c[q][0];
+      if (from >= 0 && from < nx) continue;  // the run has this link right
+      const PullLink link = box_.pull(x, y, z, q);
+      T* actual = link.bounced ? population(q) + box_.site(x, y, z)
+                               : population(d3q19::opposite(q)) + link.site;
+      ends[count++] = {run.pop[q] + x, actual, T(link.shift) - run.shift[q]};
+    }
+    if (nx == 1) break;  // both ends are the same node
   }
+  for (int e = 0; e < count; ++e) *ends[e].run = *ends[e].actual + ends[e].shift;
+  collide(run, rates_);
+  for (int e = 0; e < count; ++e) *ends[e].actual = *ends[e].run + ends[e].shift;
+  clear_force(row);
+}
+
+template <class T>
+void LbFluid<T>::clear_force(int row) {
+  if (row_forced_[row] == 0) return;
+  for (int a = force_array; a < force_array + 3; ++a)
+    std::fill(arrays_[a] + box_.row_start(row), arrays_[a] + box_.row_start(row + 1), T(0));
+  row_forced_[row] = 0;
 }
 
 template <class T>
@@ -56,9 +100,14 @@ void LbFluid<T>::step() {
 #pragma omp parallel for schedule(static) if (threaded())
   for (int row = 0; row < box_.rows(); ++row) sweep_row(row);
   odd_next_ = !odd_next_;
+  streamed_field_valid_ = false;
 }
 
 template void LbFluid<double>::step();
 template void LbFluid<float>::step();
+template LbFluid<double>::RunLinks LbFluid<double>::run_links(int, int) const;
+template LbFluid<float>::RunLinks LbFluid<float>::run_links(int, int) const;
+template void LbFluid<double>::clear_force(int);
+template void LbFluid<float>::clear_force(int);
 
 }  // namespace cytosol

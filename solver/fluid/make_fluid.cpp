@@ -12,8 +12,9 @@ void reject(const std::string& what) { throw std::invalid_argument("fluid: " + w
 
 void check(const FluidParams& p) {
   for (int a = 0; a < 3; ++a)
-    if (p.n[a] <= 0) reject("n[" + std::to_string(a) + "] = " + std::to_string(p.n[a]) +
-                            " nodes, expected a positive size");
+    if (p.n[a] <= 0)
+      reject("n[" + std::to_string(a) + "] = " + std::to_string(p.n[a]) +
+             " nodes, expected a positive size");
   if (!(p.tau > 0.5) || !std::isfinite(p.tau)) {
     std::ostringstream msg;
     msg << "tau = " << p.tau << ", expected tau > 0.5 (viscosity nu = (tau - 1/2)/3 > 0)";

@@ -32,12 +32,15 @@ AxisStencil axis_stencil(double x, int n, bool periodic) {
 
 }  // namespace
 
+void require_finite(const Vec3& x) {
+  if (x.allFinite()) return;
+  std::ostringstream msg;
+  msg << "fluid: interpolation point (" << x.transpose() << ") is not finite";
+  throw std::invalid_argument(msg.str());
+}
+
 Stencil trilinear_stencil(const Box& box, const Vec3& x) {
-  if (!x.allFinite()) {
-    std::ostringstream msg;
-    msg << "fluid: interpolation point (" << x.transpose() << ") is not finite";
-    throw std::invalid_argument(msg.str());
-  }
+  require_finite(x);
   AxisStencil a[3];
   for (int d = 0; d < 3; ++d) a[d] = axis_stencil(x[d], box.n()[d], box.periodic(d));
   Stencil s;

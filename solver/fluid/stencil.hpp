@@ -19,7 +19,10 @@ struct Stencil {
 // weights: between a wall and the first node centre, or beyond the wall, the whole
 // weight falls on the first layer (constant extrapolation). That keeps spreading
 // conservative (nothing is lost into the wall) and symmetric with interpolation.
-// Throws std::invalid_argument when x is not finite.
+// Throws std::invalid_argument when x is not finite (see require_finite).
 Stencil trilinear_stencil(const Box& box, const Vec3& x);
+
+// Throws std::invalid_argument naming the point when x is not finite.
+void require_finite(const Vec3& x);
 
 }  // namespace cytosol

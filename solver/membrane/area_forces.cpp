@@ -8,8 +8,8 @@ namespace {
 // Both terms: F_i = c(A_T) m_i / sum |m|^2 over every triangle, with the
 // strength c of each term as a function of the triangle index and its area.
 template <class Strength>
-void add_centroid_forces(const MembraneReference& ref, std::span<const Vec3> x,
-                         std::span<Vec3> f, Strength strength) {
+void add_centroid_forces(const MembraneReference& ref, std::span<const Vec3> x, std::span<Vec3> f,
+                         Strength strength) {
   for (std::size_t t = 0; t < ref.triangles.size(); ++t) {
     const Triangle& tri = ref.triangles[t];
     const Vec3 &p0 = x[tri[0]], &p1 = x[tri[1]], &p2 = x[tri[2]];

@@ -31,7 +31,8 @@ MembraneDiagnostics diagnose(const MembraneReference& ref, std::span<const Vec3>
   }
   std::vector<Vec3> normal;
   normal.reserve(ref.triangles.size());
-  for (const Triangle& t : ref.triangles) normal.push_back(twice_area_normal(x[t[0]], x[t[1]], x[t[2]]));
+  for (const Triangle& t : ref.triangles)
+    normal.push_back(twice_area_normal(x[t[0]], x[t[1]], x[t[2]]));
   std::vector<int> opposed(ref.triangles.size(), 0);
   for (const EdgeWings& e : ref.edges)
     if (normal[e.t_abc].dot(normal[e.t_dcb]) < 0.0) {

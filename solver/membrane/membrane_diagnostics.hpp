@@ -11,7 +11,7 @@ struct MembraneDiagnostics {
   double volume_um3 = 0.0;
   double min_edge_ratio = 1.0;  // lambda = L / r0 over the edges
   double max_edge_ratio = 1.0;
-  int max_ratio_edge = -1;      // the edge of max_edge_ratio
+  int max_ratio_edge = -1;  // the edge of max_edge_ratio
   int min_ratio_edge = -1;
   // Triangles whose normal is opposite (negative dot product) to the normals of
   // all three neighbours: folded over. Rotation invariant, zero on any sane cell.

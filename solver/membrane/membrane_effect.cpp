@@ -2,6 +2,7 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace cytosol {
@@ -25,17 +26,22 @@ const PointSet& MembraneEffect::points(const World& world) const {
 }
 
 std::span<const Vec3> MembraneEffect::cell_positions(const World& world, int cell) const {
+  if (cell < 0 || cell >= cells_)
+    throw std::out_of_range("membrane: no cell " + std::to_string(cell) + " of " +
+                            std::to_string(cells_));
   const std::size_t n = model_.nodes();
   return std::span<const Vec3>(points(world).x).subspan(cell * n, n);
 }
 
 void MembraneEffect::add_forces(World& world) {
-  points(world);
+  points(world);  // throws unless the set holds cells x nodes points
   PointSet& set = world.points[set_index_];
   const std::size_t n = model_.nodes();
   const std::span<const Vec3> x(set.x), v(set.v);
   const std::span<Vec3> f(set.f);
-#pragma omp parallel for schedule(static)
+  // One cell is one task: no parallel region for it (its start-up would cost
+  // more than the cell).
+#pragma omp parallel for schedule(static) if (cells_ > 1)
   for (int c = 0; c < cells_; ++c)
     model_.add_forces(x.subspan(c * n, n), v.subspan(c * n, n), f.subspan(c * n, n));
 }

@@ -1,7 +1,9 @@
 #pragma once
 // The `membrane` effect: N cells of one type, sharing one MembraneModel, stored
 // contiguously in world.points[set_index] (cell c on nodes [c n, (c + 1) n)).
-// Build the point set with make_cell_points (cell_points.hpp).
+// Build the point set with make_cell_points (cell_points.hpp). Positions are
+// unwrapped: the integrator never folds them, so a cell is never cut by a
+// periodic boundary (fold only for lattice look-ups).
 #include <cstddef>
 #include <span>
 #include <string>
@@ -31,6 +33,7 @@ class MembraneEffect final : public Effect {
   const MembraneModel& model() const { return model_; }
   int cells() const { return cells_; }
   std::size_t set_index() const { return set_index_; }
+  // Throws std::out_of_range for a cell outside [0, cells()).
   std::span<const Vec3> cell_positions(const World& world, int cell) const;
 
   double strain_limit = 3.0;

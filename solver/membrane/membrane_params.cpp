@@ -8,10 +8,9 @@
 namespace cytosol {
 
 void validate(const MembraneParams& p) {
-  const std::pair<const char*, double> named[] = {{"k_s", p.k_s},   {"k_slin", p.k_slin},
-                                                  {"k_b", p.k_b},   {"k_al", p.k_al},
-                                                  {"k_ag", p.k_ag}, {"k_v", p.k_v},
-                                                  {"k_visc", p.k_visc}};
+  const std::pair<const char*, double> named[] = {
+      {"k_s", p.k_s},   {"k_slin", p.k_slin}, {"k_b", p.k_b},      {"k_al", p.k_al},
+      {"k_ag", p.k_ag}, {"k_v", p.k_v},       {"k_visc", p.k_visc}};
   for (const auto& [name, value] : named)
     if (!std::isfinite(value) || value < 0.0)
       throw std::invalid_argument(std::string("membrane ") + name +

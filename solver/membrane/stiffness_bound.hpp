@@ -15,7 +15,10 @@
 // an oscillator of stiffness k and mass m when dt < 2 sqrt(m / k), and for a
 // damper c when dt < 2 m / c; the bound is the smaller of the two. Stretching
 // softens with strain (kappa < 1 away from lambda = 1), so the relaxed state is
-// the stiff one.
+// the stiff one. Measured (undamped Verlet, no fluid): the true critical step is
+// 1.3x this bound for the paper's sphere and RBC. The non-gradient local and
+// global area terms make -dF/dx non-symmetric; alone (without fluid friction)
+// they can feed a slow oscillatory growth at any dt, which no step bound cures.
 #include "solver/membrane/membrane_params.hpp"
 #include "solver/membrane/membrane_reference.hpp"
 

@@ -1,6 +1,7 @@
 #include "solver/mesh/convex_hull.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -73,8 +74,7 @@ std::vector<Triangle> convex_hull(std::span<const Vec3> p) {
     for (const auto& [u, v] : removed_edges)
       if (!removed_edges.contains({v, u}))
         faces.push_back({{u, v, i}, twice_area_normal(p[u], p[v], p[i]).normalized()});
-    if (faces.size() > 8 * p.size())
-      std::erase_if(faces, [](const Face& f) { return !f.alive; });
+    if (faces.size() > 8 * p.size()) std::erase_if(faces, [](const Face& f) { return !f.alive; });
   }
   std::vector<Triangle> out;
   for (const Face& f : faces)

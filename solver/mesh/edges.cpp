@@ -69,8 +69,8 @@ std::vector<EdgeWings> edge_wings(std::span<const Triangle> triangles) {
     const DirectedEdge* reverse = find(to, from);
     if (reverse == nullptr) throw_edge("has only one triangle", from, to);
     if (from < to)
-      out.push_back({from, to, directed[i].wing, reverse->wing, directed[i].triangle,
-                     reverse->triangle});
+      out.push_back(
+          {from, to, directed[i].wing, reverse->wing, directed[i].triangle, reverse->triangle});
   }
   return out;
 }

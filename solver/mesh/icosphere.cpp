@@ -8,7 +8,6 @@
 #include <utility>
 
 #include "solver/mesh/convex_hull.hpp"
-#include "solver/mesh/triangle_geometry.hpp"
 
 namespace cytosol {
 namespace {
@@ -53,7 +52,8 @@ class FaceGrid {
     if (fresh) {
       it->second = static_cast<int>(m_.nodes.size());
       for (int s = 1; s < f_; ++s)
-        m_.nodes.push_back(m_.nodes[key.first] + s * (m_.nodes[key.second] - m_.nodes[key.first]) / f_);
+        m_.nodes.push_back(m_.nodes[key.first] +
+                           s * (m_.nodes[key.second] - m_.nodes[key.first]) / f_);
     }
     return it->second + (from == key.first ? k : f_ - k) - 1;
   }

@@ -30,9 +30,9 @@ class MeridianArclength {
     for (int k = 0; k <= n; ++k) t_.push_back(0.5 * std::numbers::pi * k / n);
     s_.push_back(0.0);
     for (int k = 1; k <= n; ++k)
-      s_.push_back(s_.back() + std::hypot(shape.r_um(t_[k]) - shape.r_um(t_[k - 1]),
-                                          shape.half_thickness_um(t_[k]) -
-                                              shape.half_thickness_um(t_[k - 1])));
+      s_.push_back(s_.back() +
+                   std::hypot(shape.r_um(t_[k]) - shape.r_um(t_[k - 1]),
+                              shape.half_thickness_um(t_[k]) - shape.half_thickness_um(t_[k - 1])));
   }
   // The t at which s(t) is `fraction` of the pole-to-rim arclength.
   double t_at(double fraction) const {
@@ -61,7 +61,8 @@ Mesh make_rbc(int nodes, double diameter_um) {
     const double t = meridian.t_at(theta / (0.5 * std::numbers::pi));
     const double phi = std::atan2(x.y(), x.x());
     const double r = shape.r_um(t);
-    x = Vec3(r * std::cos(phi), r * std::sin(phi), std::copysign(shape.half_thickness_um(t), x.z()));
+    x = Vec3(r * std::cos(phi), r * std::sin(phi),
+             std::copysign(shape.half_thickness_um(t), x.z()));
   }
   return m;
 }

@@ -9,10 +9,9 @@ namespace {
 template <std::size_t... I>
 Conservative find_paper(std::string_view name, double r_h_um, std::index_sequence<I...>) {
   Conservative out;
-  const bool found =
-      ((name == std::variant_alternative_t<I, Conservative>::name &&
-        (out = std::variant_alternative_t<I, Conservative>::paper(r_h_um), true)) ||
-       ...);
+  const bool found = ((name == std::variant_alternative_t<I, Conservative>::name &&
+                       (out = std::variant_alternative_t<I, Conservative>::paper(r_h_um), true)) ||
+                      ...);
   if (!found) {
     std::ostringstream msg;
     msg << "unknown conservative force '" << name << "', expected one of:";
@@ -25,8 +24,7 @@ Conservative find_paper(std::string_view name, double r_h_um, std::index_sequenc
 }  // namespace
 
 Conservative paper_conservative(std::string_view name, double r_h_um) {
-  return find_paper(name, r_h_um,
-                    std::make_index_sequence<std::variant_size_v<Conservative>>{});
+  return find_paper(name, r_h_um, std::make_index_sequence<std::variant_size_v<Conservative>>{});
 }
 
 }  // namespace cytosol::particles

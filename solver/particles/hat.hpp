@@ -26,7 +26,9 @@ class Hat {
   const HatParams& params() const { return p_; }
   double cutoff_um() const { return p_.cutoff_um; }
 
-  double force_nN(double d_um) const { return d_um < p_.cutoff_um ? p_.F_max - slope_ * d_um : 0.0; }
+  double force_nN(double d_um) const {
+    return d_um < p_.cutoff_um ? p_.F_max - slope_ * d_um : 0.0;
+  }
   double energy_nN_um(double d_um) const {
     const double gap = p_.cutoff_um - d_um;
     return d_um < p_.cutoff_um ? 0.5 * slope_ * gap * gap : 0.0;

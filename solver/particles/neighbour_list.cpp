@@ -81,8 +81,8 @@ int CellGrid::adjacent(std::size_t cell, std::array<std::size_t, 27>& out) const
   for (int a = 0; a < count[2]; ++a)
     for (int b = 0; b < count[1]; ++b)
       for (int c = 0; c < count[0]; ++c)
-        out[m++] = (static_cast<std::size_t>(values[2][a]) * n_[1] + values[1][b]) * n_[0] +
-                   values[0][c];
+        out[m++] =
+            (static_cast<std::size_t>(values[2][a]) * n_[1] + values[1][b]) * n_[0] + values[0][c];
   return m;
 }
 
@@ -119,7 +119,11 @@ void NeighbourList::rebuild(const Domain& domain, std::span<const Vec3> x) {
   grid_.build(domain, radius_um(), x);
   const auto ord = order();
   x_slot_.resize(x.size());
-  for (std::size_t s = 0; s < x.size(); ++s) x_slot_[s] = x[ord[s]];
+  slot_of_.resize(x.size());
+  for (std::uint32_t s = 0; s < x.size(); ++s) {
+    x_slot_[s] = x[ord[s]];
+    slot_of_[ord[s]] = s;
+  }
   x_built_ = x_slot_;
 
   // Chunk boundaries on cell boundaries, near equal slot counts.
@@ -150,26 +154,42 @@ void NeighbourList::build_chunk(Chunk& c, std::size_t cell0, std::size_t cell1,
   const double r2 = radius_um() * radius_um();
   c.start.assign(c.last - c.first + 1, 0);
   c.partner.clear();
-  c.highest = c.last > c.first ? c.last - 1 : c.first;
+  c.partner.reserve(8 * static_cast<std::size_t>(c.last - c.first));
   std::array<std::size_t, 27> adj{};
+  std::array<std::pair<std::uint32_t, std::uint32_t>, 27> ranges{};
   for (std::size_t cell = cell0; cell < cell1; ++cell) {
+    // Half stencil: the cell itself (j > i) and the adjacent cells after it in slot order,
+    // merged into runs of consecutive cells (contiguous slots): about 5 instead of 14.
     const int m = grid_.adjacent(cell, adj);
-    // Half stencil: the cell itself (j > i) and the adjacent cells after it in slot order.
     std::sort(adj.begin(), adj.begin() + m);
+    int n_ranges = 0;
+    for (int a = 0; a < m; ++a) {
+      if (adj[a] < cell) continue;
+      if (n_ranges > 0 && adj[a] == adj[a - 1] + 1)
+        ranges[n_ranges - 1].second = grid_.end(adj[a]);
+      else
+        ranges[n_ranges++] = {grid_.begin(adj[a]), grid_.end(adj[a])};
+    }
     for (std::uint32_t i = grid_.begin(cell); i < grid_.end(cell); ++i) {
       const Vec3& xi = x_slot_[i];
-      for (int a = 0; a < m; ++a) {
-        if (adj[a] < cell) continue;
-        const std::uint32_t j0 = adj[a] == cell ? i + 1 : grid_.begin(adj[a]);
-        for (std::uint32_t j = j0; j < grid_.end(adj[a]); ++j)
-          if (image(xi, x_slot_[j]).squaredNorm() < r2) {
-            c.partner.push_back(j);
-            c.highest = std::max(c.highest, j);
-          }
-      }
+      ranges[0].first = i + 1;  // the first run starts at the cell itself
+      for (int a = 0; a < n_ranges; ++a)
+        for (std::uint32_t j = ranges[a].first; j < ranges[a].second; ++j)
+          if (image(xi, x_slot_[j]).squaredNorm() < r2) c.partner.push_back(j);
       c.start[i - c.first + 1] = c.partner.size();
     }
   }
+  // Signed offsets from `first`, those past half the slots taken as behind it.
+  const auto n = static_cast<std::int64_t>(x_slot_.size());
+  std::int64_t lo = 0, hi = static_cast<std::int64_t>(c.last - c.first) - 1;
+  for (std::uint32_t j : c.partner) {
+    std::int64_t off = static_cast<std::int64_t>(j) - c.first;
+    if (off > n / 2) off -= n;
+    lo = std::min(lo, off);
+    hi = std::max(hi, off);
+  }
+  c.window_begin = static_cast<std::uint32_t>((c.first + lo + n) % std::max<std::int64_t>(n, 1));
+  c.window_size = static_cast<std::uint32_t>(std::clamp<std::int64_t>(hi - lo + 1, 0, n));
 }
 
 std::size_t NeighbourList::candidate_pairs() const {

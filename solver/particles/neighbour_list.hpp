@@ -65,9 +65,18 @@ class NeighbourList {
   struct Chunk {
     std::uint32_t first = 0;
     std::uint32_t last = 0;
-    std::uint32_t highest = 0;  // largest slot this chunk touches, as i or as a partner j
     std::vector<std::size_t> start;
     std::vector<std::uint32_t> partner;
+    // The slots its pairs touch (its own and its partners') lie in the cyclic window
+    // [window_begin, window_begin + window_size) mod N: on a periodic axis the partners of
+    // the first cells are the last cells, just behind the first slot cyclically.
+    std::uint32_t window_begin = 0;
+    std::uint32_t window_size = 0;
+    // Position of `slot` in the window (>= window_size: outside); n = number of slots.
+    std::uint32_t window_index(std::uint32_t slot, std::size_t n) const {
+      return slot >= window_begin ? slot - window_begin
+                                  : static_cast<std::uint32_t>(slot + n - window_begin);
+    }
   };
 
   NeighbourList(double cutoff_um, double skin_um);
@@ -80,6 +89,8 @@ class NeighbourList {
   double radius_um() const { return cutoff_um_ + skin_um_; }
   std::size_t size() const { return x_slot_.size(); }
   std::span<const std::uint32_t> order() const { return grid_.order(); }
+  // point index -> slot, the inverse of order().
+  std::span<const std::uint32_t> slot_of() const { return slot_of_; }
   // Positions of the last update, in slot order.
   std::span<const Vec3> x_slot() const { return x_slot_; }
   std::span<const Chunk> chunks() const { return chunks_; }
@@ -104,6 +115,7 @@ class NeighbourList {
   double skin_um_;
   CellGrid grid_;
   Domain domain_;
+  std::vector<std::uint32_t> slot_of_;
   std::vector<Vec3> x_slot_;
   std::vector<Vec3> x_built_;  // slot positions when the list was built
   std::vector<Chunk> chunks_;

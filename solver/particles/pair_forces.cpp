@@ -26,17 +26,19 @@ double PairForces::cutoff_um() const {
   return std::max(particles::cutoff_um(conservative), dpd.active() ? dpd.cutoff_um() : 0.0);
 }
 
-PairStats add_pair_forces(const PairForces& forces, const NeighbourList& list,
-                          const Domain& domain, std::span<const Vec3> v_slot, double close_um,
-                          PairSum& sum, std::span<Vec3> f) {
+PairStats add_pair_forces(const PairForces& forces, const NeighbourList& list, const Domain& domain,
+                          std::span<const Vec3> v_slot, double close_um, PairSum& sum,
+                          std::span<Vec3> f) {
   const double cutoff = forces.cutoff_um();
   if (cutoff == 0.0) return {};
   return std::visit(
       [&](const auto& cons) {
         using Cons = std::decay_t<decltype(cons)>;
         if (forces.dpd.active())
-          return sum.run(list, domain, cutoff, close_um, Kernel<Cons, true>{cons, forces.dpd, v_slot}, f);
-        return sum.run(list, domain, cutoff, close_um, Kernel<Cons, false>{cons, forces.dpd, v_slot}, f);
+          return sum.run(list, domain, cutoff, close_um,
+                         Kernel<Cons, true>{cons, forces.dpd, v_slot}, f);
+        return sum.run(list, domain, cutoff, close_um,
+                       Kernel<Cons, false>{cons, forces.dpd, v_slot}, f);
       },
       forces.conservative);
 }

@@ -18,8 +18,8 @@ struct PairForces {
 
 // Adds the pair forces to f (point order). v_slot holds the velocities in the list's slot
 // order and is read only when DPD is active. Stats count pairs within cutoff_um().
-PairStats add_pair_forces(const PairForces& forces, const NeighbourList& list,
-                          const Domain& domain, std::span<const Vec3> v_slot, double close_um,
-                          PairSum& sum, std::span<Vec3> f);
+PairStats add_pair_forces(const PairForces& forces, const NeighbourList& list, const Domain& domain,
+                          std::span<const Vec3> v_slot, double close_um, PairSum& sum,
+                          std::span<Vec3> f);
 
 }  // namespace cytosol::particles

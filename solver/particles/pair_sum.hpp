@@ -3,7 +3,8 @@
 //
 // Each chunk of the half list adds +F to slot i and -F to slot j (the same computed value,
 // so Newton's third law holds to the bit) in a buffer of its own that spans the slots it
-// touches; the buffers are then summed per slot in chunk order and scattered to the points.
+// touches; the buffers are then summed per slot in chunk order, and each point adds its
+// slot's sum (sequential writes: the points are in no spatial order).
 // The bits do not depend on the thread count.
 //
 // A kernel is `Vec3 kernel(const Vec3& r_hat, double d_um, std::uint32_t slot_i,
@@ -12,6 +13,7 @@
 // coincident ones along +x for i: the soft sphere stays finite and the pair separates in a
 // deterministic direction.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -37,9 +39,10 @@ class PairSum {
 
  private:
   // Adds the chunk buffers to the points' forces.
-  void scatter(const NeighbourList& list, std::span<Vec3> f_points) const;
+  void scatter(const NeighbourList& list, std::span<Vec3> f_points);
 
-  std::vector<std::vector<Vec3>> buffer_;  // per chunk: slots [first, highest]
+  std::vector<std::vector<Vec3>> buffer_;  // per chunk: its window of slots
+  std::vector<Vec3> f_slot_;               // their sum per slot
 };
 
 template <class Kernel>
@@ -47,6 +50,7 @@ PairStats PairSum::run(const NeighbourList& list, const Domain& domain, double c
                        double close_um, const Kernel& kernel, std::span<Vec3> f_points) {
   const auto chunks = list.chunks();
   const auto x = list.x_slot();
+  const std::size_t n = list.size();
   const MinImage image(domain);
   const double rc2 = cutoff_um * cutoff_um;
   const double close2 = close_um * close_um;
@@ -58,8 +62,8 @@ PairStats PairSum::run(const NeighbourList& list, const Domain& domain, double c
   for (std::ptrdiff_t t = 0; t < nc; ++t) {
     const NeighbourList::Chunk& c = chunks[t];
     std::vector<Vec3>& buf = buffer_[t];
-    buf.assign(c.last > c.first ? c.highest - c.first + 1 : 0, Vec3::Zero());
-    PairStats& st = stats[t];
+    buf.assign(c.window_size, Vec3::Zero());
+    PairStats st;  // local: neighbouring chunks' stats share a cache line
     double d2_min = std::numeric_limits<double>::infinity();
     for (std::uint32_t i = c.first; i < c.last; ++i) {
       const Vec3 xi = x[i];
@@ -77,11 +81,12 @@ PairStats PairSum::run(const NeighbourList& list, const Domain& domain, double c
         d = std::max(d, d_floor);
         const Vec3 f = kernel(r_hat, d, i, j);
         fi += f;
-        buf[j - c.first] -= f;
+        buf[c.window_index(j, n)] -= f;
       }
-      buf[i - c.first] += fi;
+      buf[c.window_index(i, n)] += fi;
     }
     st.d_min_um = std::sqrt(d2_min);
+    stats[t] = st;
   }
   scatter(list, f_points);
   PairStats total;

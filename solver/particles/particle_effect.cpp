@@ -15,8 +15,8 @@ ParticleParams paper_particles(double r_h_um, double gamma_dpd, std::string_view
   ParticleParams p;
   p.r_h_um = r_h_um;
   p.pair.conservative = paper_conservative(conservative, r_h_um);
-  p.pair.dpd = DpdDissipative(
-      {.gamma_par = gamma_dpd, .gamma_perp = gamma_dpd, .cutoff_um = 2.0 * r_h_um});
+  p.pair.dpd =
+      DpdDissipative({.gamma_par = gamma_dpd, .gamma_perp = gamma_dpd, .cutoff_um = 2.0 * r_h_um});
   p.wall = mirror_wall(SoftSphere::paper(r_h_um).params());
   p.skin_um = 0.2 * r_h_um;
   return p;
@@ -77,13 +77,17 @@ double ParticleEffect::dt_bound_us(const World& world) const {
   if (params_.pair.dpd.active()) bound = m / (std::max(dpd.gamma_par, dpd.gamma_perp) * z);
 
   const auto& cons = params_.pair.conservative;
-  double stiffness = 2.0 * z * std::visit([](const auto& f) {
-    return f.stiffness_nN_per_um(contact_distance_um(f.cutoff_um()));
-  }, cons);
+  double stiffness =
+      2.0 * z *
+      std::visit(
+          [](const auto& f) { return f.stiffness_nN_per_um(contact_distance_um(f.cutoff_um())); },
+          cons);
   if (wall_) {
-    const auto bounded = std::count(world.domain.periodic.begin(), world.domain.periodic.end(), false);
-    stiffness += static_cast<double>(bounded) *
-                 wall_->force().stiffness_nN_per_um(contact_distance_um(wall_->force().cutoff_um()));
+    const auto bounded =
+        std::count(world.domain.periodic.begin(), world.domain.periodic.end(), false);
+    stiffness +=
+        static_cast<double>(bounded) *
+        wall_->force().stiffness_nN_per_um(contact_distance_um(wall_->force().cutoff_um()));
   }
   if (stiffness > 0.0) bound = std::min(bound, 2.0 * std::sqrt(m / stiffness));
   return bound;
@@ -93,8 +97,8 @@ std::string ParticleEffect::health(const World& world) const {
   const PointSet& set = points(world);
   std::ostringstream msg;
   const auto report_non_finite = [&](const std::vector<Vec3>& values, const char* what) {
-    const auto bad = std::count_if(values.begin(), values.end(),
-                                   [](const Vec3& v) { return !v.allFinite(); });
+    const auto bad =
+        std::count_if(values.begin(), values.end(), [](const Vec3& v) { return !v.allFinite(); });
     if (bad > 0) msg << bad << " DPs with non-finite " << what << "; ";
   };
   report_non_finite(set.x, "position");
@@ -102,8 +106,8 @@ std::string ParticleEffect::health(const World& world) const {
   report_non_finite(set.f, "force");
   if (stats_.close_pairs > 0)
     msg << stats_.close_pairs << " DP pairs closer than " << params_.close_rh
-        << " r_h = " << params_.close_rh * params_.r_h_um << " um (min distance "
-        << stats_.d_min_um << " um); ";
+        << " r_h = " << params_.close_rh * params_.r_h_um << " um (min distance " << stats_.d_min_um
+        << " um); ";
   if (beyond_walls_ > 0) msg << beyond_walls_ << " DPs on or beyond a wall; ";
   std::string out = msg.str();
   if (!out.empty()) out.resize(out.size() - 2);

@@ -26,7 +26,14 @@ std::vector<Vec3> seed_uniform(const Domain& box, std::size_t n, std::uint64_t s
   std::vector<Vec3> x(n);
   for (Vec3& p : x)
     for (int k = 0; k < 3; ++k) p[k] = unit() * box.length_um[k];
-  return x;
+  if (n == 0) return x;
+  // In cell order (about one point per cell): neighbours get nearby indices, which keeps
+  // the gathers of every later step in cache.
+  CellGrid grid;
+  grid.build(box, std::cbrt(box.volume_um3() / static_cast<double>(n)), x);
+  std::vector<Vec3> sorted(n);
+  for (std::size_t s = 0; s < n; ++s) sorted[s] = x[grid.order()[s]];
+  return sorted;
 }
 
 RelaxParams paper_relaxation(double r_h_um) {
@@ -62,6 +69,7 @@ RelaxResult relax(const Domain& box, std::span<Vec3> x, const RelaxParams& param
     list.update(box, x);
     add_pair_forces(forces, list, box, {}, 0.0, sum, f);
     if (wall) wall->add(box, x, f);
+    if (params.extra_forces) params.extra_forces(x, f);
     double f2_max = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : f2_max) if (n >= kParallelFrom)
     for (std::ptrdiff_t i = 0; i < n; ++i) f2_max = std::max(f2_max, f[i].squaredNorm());

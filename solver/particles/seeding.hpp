@@ -10,6 +10,7 @@
 // ends with no pair inside 2 r_h and all forces exactly zero; a jammed one at force balance.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <vector>
@@ -25,6 +26,7 @@ std::size_t particle_count(double phi, double volume_um3, double r_h_um);
 
 // n positions uniform in [0, L) on every axis, from std::mt19937_64(seed) with its own
 // 53-bit mapping to [0, 1), so the same seed gives the same bits with any standard library.
+// Returned in spatial (cell) order.
 std::vector<Vec3> seed_uniform(const Domain& box, std::size_t n, std::uint64_t seed);
 
 struct RelaxParams {
@@ -36,6 +38,9 @@ struct RelaxParams {
   double force_tol_rel = 1e-3;
   int max_iterations = 20000;
   double skin_rh = 0.3;
+  // Forces beyond the pairs and walls (a confining membrane, solver/confinement/), added to
+  // f (point order) at the positions x of every iteration; empty: none.
+  std::function<void(std::span<const Vec3> x, std::span<Vec3> f)> extra_forces;
 };
 
 // The paper's relaxation for DPs of radius r_h: Table A3 soft sphere, cutoff 2 r_h, and

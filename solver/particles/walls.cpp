@@ -8,7 +8,8 @@
 namespace cytosol::particles {
 
 SoftSphereParams mirror_wall(const SoftSphereParams& pair) {
-  return {.a = pair.a * std::pow(2.0, -(pair.n + 1.0)), .n = pair.n, .cutoff_um = 0.5 * pair.cutoff_um};
+  return {
+      .a = pair.a * std::pow(2.0, -(pair.n + 1.0)), .n = pair.n, .cutoff_um = 0.5 * pair.cutoff_um};
 }
 
 std::size_t WallRepulsion::add(const Domain& domain, std::span<const Vec3> x,

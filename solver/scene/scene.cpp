@@ -7,6 +7,8 @@
 namespace cytosol {
 namespace {
 using Clock = std::chrono::steady_clock;
+// Forking threads costs more than moving a few thousand points.
+constexpr std::ptrdiff_t kParallelFrom = 4096;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -29,7 +31,7 @@ void Scene::integrate_half_kick() {
   for (auto& set : world.points) {
     const double c = h / set.mass_fg;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelFrom)
     for (std::ptrdiff_t i = 0; i < n; ++i)
       if (!set.is_fixed(static_cast<std::size_t>(i))) set.v[i] += c * set.f[i];
   }
@@ -39,7 +41,7 @@ void Scene::integrate_drift() {
   const double dt = world.dt_us;
   for (auto& set : world.points) {
     const auto n = static_cast<std::ptrdiff_t>(set.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelFrom)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (!set.is_fixed(static_cast<std::size_t>(i))) set.x[i] += dt * set.v[i];
       set.f[i].setZero();

@@ -58,7 +58,8 @@ double poiseuille_error(int wall_axis, double tau, Collision collision, bool wit
 }
 
 TEST(Poiseuille, TrtPutsTheWallHalfWayAtAnyTau) {
-  for (double tau : {0.6, 1.0, 2.0}) EXPECT_LT(poiseuille_error(2, tau, Collision::trt), 1e-10) << tau;
+  for (double tau : {0.6, 1.0, 2.0})
+    EXPECT_LT(poiseuille_error(2, tau, Collision::trt), 1e-10) << tau;
 }
 
 TEST(Poiseuille, TrtIsExactForWallsOnEveryAxis) {
@@ -88,13 +89,13 @@ double couette_error(int wall_axis, double u_low, double u_high, Collision colli
   p.walls[wall_axis].u_low[flow_axis] = u_low;
   p.walls[wall_axis].u_high[flow_axis] = u_high;
   auto fluid = make_fluid(p);
-  return steady_profile_error(fluid, wall_axis, flow_axis, [&](double z) {
-    return u_low + (u_high - u_low) * z / height;
-  });
+  return steady_profile_error(fluid, wall_axis, flow_axis,
+                              [&](double z) { return u_low + (u_high - u_low) * z / height; });
 }
 
 TEST(Couette, MovingTopWallDragsALinearProfile) {
-  for (int axis : {0, 1, 2}) EXPECT_LT(couette_error(axis, 0.0, 0.01, Collision::trt), 1e-10) << axis;
+  for (int axis : {0, 1, 2})
+    EXPECT_LT(couette_error(axis, 0.0, 0.01, Collision::trt), 1e-10) << axis;
   EXPECT_LT(couette_error(2, 0.0, 0.01, Collision::bgk), 1e-10);
 }
 

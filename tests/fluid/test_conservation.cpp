@@ -111,7 +111,8 @@ TEST(Viscosity, ShearWaveDecaysAtTheLatticeViscosity) {
     // The fields of step n describe time n - 1.
     const double expected = U * std::exp(-test::viscosity(p.tau) * k * k * (steps - 1));
     double amplitude = 0;
-    for (int z = 0; z < L; ++z) amplitude += 2.0 / L * fluid->velocity(0, 0, z)[0] * std::sin(k * (z + 0.5));
+    for (int z = 0; z < L; ++z)
+      amplitude += 2.0 / L * fluid->velocity(0, 0, z)[0] * std::sin(k * (z + 0.5));
     // Lattice dispersion (O(k^2) in the rate) and the start without the
     // non-equilibrium stress leave ~0.1 %.
     EXPECT_NEAR(amplitude / expected, 1.0, 2e-3);
@@ -136,7 +137,8 @@ TEST(Invariance, TranslatedStartGivesTranslatedFlow) {
           const double rho = 1.0 + 0.05 * d(rng);
           const Vec3 u = Vec3(d(rng), d(rng), d(rng)) * 0.03;
           fluid->initialise_node(i, j, k, rho, u);
-          shifted->initialise_node((i + shift[0]) % 16, (j + shift[1]) % 16, (k + shift[2]) % 16, rho, u);
+          shifted->initialise_node((i + shift[0]) % 16, (j + shift[1]) % 16, (k + shift[2]) % 16,
+                                   rho, u);
         }
     for (int s = 0; s < 9; ++s) fluid->step(), shifted->step();
     double worst = 0;
@@ -145,7 +147,8 @@ TEST(Invariance, TranslatedStartGivesTranslatedFlow) {
         for (int i = 0; i < 16; ++i)
           worst = std::max(worst, (fluid->velocity(i, j, k) -
                                    shifted->velocity((i + shift[0]) % 16, (j + shift[1]) % 16,
-                                                     (k + shift[2]) % 16)).norm());
+                                                     (k + shift[2]) % 16))
+                                      .norm());
     EXPECT_LT(worst, 1e-15) << walls;
   }
 }

@@ -16,7 +16,8 @@ struct State {
   double rho;
   double u[3];
 };
-constexpr State states[] = {{1.0, {0, 0, 0}}, {1.05, {0.02, -0.03, 0.01}}, {0.9, {0.1, 0.0, -0.07}}};
+constexpr State states[] = {
+    {1.0, {0, 0, 0}}, {1.05, {0.02, -0.03, 0.01}}, {0.9, {0.1, 0.0, -0.07}}};
 
 TEST(Equilibrium, WeightsAndVelocitySet) {
   double sum_w = 0;

@@ -19,8 +19,8 @@ FluidParams walled_box() {
 
 TEST(Stencil, WeightsSumToOneEverywhere) {
   const Box box(walled_box());
-  for (const Vec3& x : {Vec3(0.5, 0.5, 0.5), Vec3(-0.3, 5.2, 0.1), Vec3(6.7, 2.5, 7.4),
-                        Vec3(13.1, -9.9, -2.0)}) {
+  for (const Vec3& x :
+       {Vec3(0.5, 0.5, 0.5), Vec3(-0.3, 5.2, 0.1), Vec3(6.7, 2.5, 7.4), Vec3(13.1, -9.9, -2.0)}) {
     const Stencil s = trilinear_stencil(box, x);
     double sum = 0;
     for (int c = 0; c < 8; ++c) {
@@ -66,7 +66,8 @@ TEST(Interpolation, ExactForALinearFieldAwayFromWalls) {
   std::vector<Vec3> x, image;
   for (int s = 0; s < 50; ++s) {
     // Within the node centres 0.5 .. n - 0.5 on every axis: no wrap, no clamp.
-    const Vec3 at(0.5 + (n[0] - 1) * (within(rng) - 0.5) * 2, 0.5 + (n[1] - 1) * (within(rng) - 0.5) * 2,
+    const Vec3 at(0.5 + (n[0] - 1) * (within(rng) - 0.5) * 2,
+                  0.5 + (n[1] - 1) * (within(rng) - 0.5) * 2,
                   0.5 + (n[2] - 1) * (within(rng) - 0.5) * 2);
     x.push_back(at);
     image.push_back(at + Vec3(-2.0 * n[0], 3.0 * n[1], 0.0));
@@ -85,6 +86,52 @@ TEST(Interpolation, RejectsSpansOfUnequalSize) {
   std::vector<Vec3> x(3, Vec3::Constant(1.0)), u(2);
   EXPECT_THROW(fluid->interpolate_velocity(x, u), std::invalid_argument);
   EXPECT_THROW(fluid->spread_force(x, u), std::invalid_argument);
+}
+
+// The coupling reads the populations the next step will collide, j / rho, while
+// velocity() is the field of the last step, (j + F/2) / rho one step earlier. In a
+// uniformly forced periodic box at rest, after n steps: n g against (n - 1/2) g.
+TEST(Interpolation, ReadsTheStreamedVelocityWithoutTheHalfForce) {
+  FluidParams p;
+  p.n = {4, 3, 5};
+  auto fluid = make_fluid(p);
+  const Vec3 g(1e-5, 0, -2e-5);
+  fluid->set_body_force(g);
+  const Vec3 x[] = {Vec3(1.2, 0.4, 4.9)};
+  Vec3 u[1];
+  for (int n = 1; n <= 4; ++n) {
+    fluid->step();
+    fluid->interpolate_velocity(x, u);
+    EXPECT_LT((u[0] - n * g).norm(), 1e-18) << n;
+    EXPECT_LT((fluid->velocity(1, 0, 4) - (n - 0.5) * g).norm(), 1e-18) << n;
+  }
+}
+
+// Few points read the streamed velocity node by node, many read it from one
+// pass over the lattice: both must agree, at either sweep parity.
+TEST(Interpolation, FewAndManyPointsReadTheSameVelocity) {
+  FluidParams p = walled_box();
+  p.walls[2].u_high = {0.01, 0.0, 0.0};
+  auto fluid = make_fluid(p);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  for (int k = 0; k < p.n[2]; ++k)
+    for (int j = 0; j < p.n[1]; ++j)
+      for (int i = 0; i < p.n[0]; ++i)
+        fluid->initialise_node(i, j, k, 1.0 + 0.02 * d(rng), Vec3(d(rng), d(rng), d(rng)) * 0.02);
+  const std::vector<Vec3> points = {Vec3(0.1, 0.2, 0.3), Vec3(5.9, 4.8, 6.9), Vec3(3.3, 2.2, 3.6)};
+  for (int s = 0; s < 2; ++s) {
+    fluid->step();
+    std::vector<Vec3> many(points), u_many(points.size() * 20);
+    for (int r = 0; r < 19; ++r) many.insert(many.end(), points.begin(), points.end());
+    fluid->interpolate_velocity(many, u_many);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      Vec3 u_one[1];
+      fluid->interpolate_velocity(std::span(&points[i], 1), u_one);
+      EXPECT_LT((u_one[0] - u_many[i]).norm(), 1e-17) << s << " " << i;
+      EXPECT_GT(u_one[0].norm(), 1e-4);
+    }
+  }
 }
 
 }  // namespace

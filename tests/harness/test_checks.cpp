@@ -54,3 +54,38 @@ TEST(Points, MatchOnEveryKeyOfAt) {
   EXPECT_FALSE(point_matches(p, {{"collision", "bgk"}}));
   EXPECT_FALSE(point_matches(p, {{"grid_um", 1.0}}));
 }
+
+namespace {
+const References& refs() {
+  static const References r(std::string(CYTOSOL_SOURCE_DIR) + "/reference");
+  return r;
+}
+json ordering_case() {
+  return json::parse(R"({
+    "case": "demo", "title": "t", "source": "s", "protocol": "mirrored_couette",
+    "effects": ["fluid", "walls", "external"], "tiers": {"quick": {}},
+    "checks": [{"measure": "viscosity_mPas", "along": "dt_us", "order": "increasing", "why": "w"}]
+  })");
+}
+json point(double dt, double eta) {
+  return {{"parameters", {{"dt_us", dt}}}, {"measured", {{"viscosity_mPas", eta}}}};
+}
+}  // namespace
+
+TEST(Ordering, PassesOnlyWhenStrictlyMonotoneAlongTheParameter) {
+  const Case c = parse_case(ordering_case(), "cases/demo.json", refs());
+  EXPECT_EQ(evaluate_checks(c, refs(), json::array({point(0.1, 2.0), point(0.05, 1.0)}))[0].status,
+            Status::pass);  // sorted by dt, not by file order
+  EXPECT_EQ(evaluate_checks(c, refs(), json::array({point(0.05, 1.0), point(0.1, 1.0)}))[0].status,
+            Status::fail);
+  EXPECT_EQ(evaluate_checks(c, refs(), json::array({point(0.05, 1.0)}))[0].status, Status::skip);
+}
+
+TEST(Ordering, RefusesATolerance) {
+  json d = ordering_case();
+  d["checks"][0]["rel"] = 0.1;
+  EXPECT_THROW(parse_case(d, "cases/demo.json", refs()), CaseError);
+  d = ordering_case();
+  d["checks"][0]["order"] = "sideways";
+  EXPECT_THROW(parse_case(d, "cases/demo.json", refs()), CaseError);
+}

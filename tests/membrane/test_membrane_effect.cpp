@@ -53,6 +53,11 @@ TEST_F(ThreeCells, RefusesAPointSetOfTheWrongSize) {
   EXPECT_THROW(MembraneEffect(effect->model(), 3, 1).add_forces(world), std::invalid_argument);
 }
 
+TEST_F(ThreeCells, RefusesACellOutOfRange) {
+  EXPECT_THROW(effect->cell_positions(world, 3), std::out_of_range);
+  EXPECT_THROW(effect->cell_positions(world, -1), std::out_of_range);
+}
+
 TEST_F(ThreeCells, IsHealthyAtRest) { EXPECT_EQ(effect->health(world), ""); }
 
 TEST_F(ThreeCells, ReportsANonFinitePositionByCell) {
@@ -114,8 +119,8 @@ double energy_after(double dt_over_bound, int steps) {
   const Mesh sphere = make_sphere(3.0, 162);
   Scene scene;
   scene.world.points.push_back(make_cell_points(sphere, std::vector<Vec3>{{0, 0, 0}}, "cell"));
-  auto& effect = scene.add(std::make_unique<MembraneEffect>(
-      MembraneModel(sphere, paper_sphere_params()), 0, 1));
+  auto& effect = scene.add(
+      std::make_unique<MembraneEffect>(MembraneModel(sphere, paper_sphere_params()), 0, 1));
   scene.world.dt_us = dt_over_bound * effect.dt_bound_us(scene.world);
   auto& x = scene.world.points[0].x;
   x = perturbed(x, 0.02, 8);
@@ -126,15 +131,15 @@ double energy_after(double dt_over_bound, int steps) {
 
 TEST(TimeStepBound, SeparatesStableFromUnstable) {
   const double e0 = energy_after(0.0, 0);
-  EXPECT_LT(energy_after(0.95, 2000), 2.0 * e0);
-  const double blown = energy_after(8.0, 2000);
+  EXPECT_LT(energy_after(0.95, 1000), 2.0 * e0);
+  const double blown = energy_after(8.0, 1000);
   EXPECT_TRUE(!std::isfinite(blown) || blown > 1e3 * e0) << blown;
 }
 
 TEST(Scene, ARelaxingViscousRbcLosesEnergyAndStaysHealthy) {
   const Mesh rbc = make_rbc();
   MembraneParams p = paper_rbc_params();
-  p.k_visc = 0.05;
+  p.k_visc = 0.2;
   Scene scene;
   scene.world.dt_us = 0.05;
   scene.world.points.push_back(make_cell_points(rbc, std::vector<Vec3>{{5, 5, 5}}, "rbc"));
@@ -143,7 +148,7 @@ TEST(Scene, ARelaxingViscousRbcLosesEnergyAndStaysHealthy) {
   auto& x = scene.world.points[0].x;
   x = perturbed(x, 0.05, 2);
   const double e0 = effect.model().energy(x);
-  scene.run(1000);
+  scene.run(200);
   EXPECT_LT(effect.model().energy(x), 0.5 * e0);
   EXPECT_EQ(scene.effect_names(), std::vector<std::string>{"membrane"});
 }

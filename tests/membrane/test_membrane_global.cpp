@@ -15,8 +15,7 @@ void expect_radial(const Mesh& relaxed, const MembraneParams& p, double scale, i
   std::vector<Vec3> x;
   for (const Vec3& x0 : relaxed.nodes) x.push_back(scale * x0);
   const auto f = forces(model, x, {});
-  for (std::size_t i = 0; i < x.size(); ++i)
-    ASSERT_GT(sign * f[i].dot(x[i]), 0.0) << "node " << i;
+  for (std::size_t i = 0; i < x.size(); ++i) ASSERT_GT(sign * f[i].dot(x[i]), 0.0) << "node " << i;
 }
 
 MembraneParams only(double MembraneParams::*k) {

@@ -13,7 +13,8 @@ namespace cytosol {
 namespace {
 
 Mesh tetrahedron() {
-  return {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
+  return {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+          {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
 }
 
 TEST(MeshCheck, AcceptsATetrahedron) {
@@ -53,7 +54,8 @@ TEST(MeshCheck, FindsTwoSurfacesSharingANode) {
   for (int i = 1; i < 4; ++i) m.nodes.push_back(t.nodes[i] - Vec3(2, 2, 2));
   // Second tetrahedron reuses node 0: the link of node 0 has two fans.
   auto map = [](int i) { return i == 0 ? 0 : i + 3; };
-  for (const Triangle& tri : t.triangles) m.triangles.push_back({map(tri[0]), map(tri[1]), map(tri[2])});
+  for (const Triangle& tri : t.triangles)
+    m.triangles.push_back({map(tri[0]), map(tri[1]), map(tri[2])});
   const MeshReport r = check_mesh(m);
   EXPECT_FALSE(r.manifold);
   EXPECT_NE(r.problem.find("fan"), std::string::npos) << r.problem;

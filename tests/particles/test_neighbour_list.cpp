@@ -26,8 +26,10 @@ std::vector<Vec3> random_points(const Config& c, std::uint64_t seed) {
   for (Vec3& p : x)
     for (int k = 0; k < 3; ++k) {
       p[k] = u(rng) * c.length_um[k];
-      if (c.periodic[k]) p[k] += shift(rng) * c.length_um[k];
-      else if (u(rng) < 0.02) p[k] += (u(rng) - 0.5) * 0.2 * c.cutoff_um;
+      if (c.periodic[k])
+        p[k] += shift(rng) * c.length_um[k];
+      else if (u(rng) < 0.02)
+        p[k] += (u(rng) - 0.5) * 0.2 * c.cutoff_um;
     }
   return x;
 }
@@ -36,7 +38,8 @@ std::vector<PointPair> list_pairs(const NeighbourList& list, const Domain& d,
                                   std::span<const Vec3> x, double cutoff) {
   std::vector<PointPair> pairs;
   list.for_each_candidate([&](std::uint32_t i, std::uint32_t j) {
-    if (d.separation(x[i], x[j]).norm() < cutoff) pairs.emplace_back(std::min(i, j), std::max(i, j));
+    if (d.separation(x[i], x[j]).norm() < cutoff)
+      pairs.emplace_back(std::min(i, j), std::max(i, j));
   });
   std::sort(pairs.begin(), pairs.end());
   return pairs;
@@ -64,16 +67,16 @@ TEST_P(AgainstBruteForce, ListsExactlyTheBruteForcePairs) {
 INSTANTIATE_TEST_SUITE_P(
     Boxes, AgainstBruteForce,
     ::testing::Values(
-        Config{{2, 2, 2}, {true, true, true}, 0.4, 300},     // 5 cells a side
-        Config{{1, 1, 1}, {true, true, true}, 0.4, 200},     // 2 cells a side
+        Config{{2, 2, 2}, {true, true, true}, 0.4, 300},        // 5 cells a side
+        Config{{1, 1, 1}, {true, true, true}, 0.4, 200},        // 2 cells a side
         Config{{1.3, 1.3, 1.3}, {true, true, true}, 0.4, 200},  // 3 cells a side
         Config{{0.9, 2.0, 1.2}, {true, true, true}, 0.4, 200},  // 2, 5 and 3 cells
         Config{{0.5, 0.5, 3.0}, {true, true, true}, 0.4, 150},  // 1 cell across: L < 2c
-        Config{{2, 2, 2}, {true, false, false}, 0.4, 300},   // walls in y and z
-        Config{{1, 1, 1}, {false, false, false}, 0.4, 200},  // closed 2-cell box
+        Config{{2, 2, 2}, {true, false, false}, 0.4, 300},      // walls in y and z
+        Config{{1, 1, 1}, {false, false, false}, 0.4, 200},     // closed 2-cell box
         Config{{1.3, 0.9, 5.0}, {false, true, false}, 0.4, 400},
-        Config{{7.3, 7.3, 7.3}, {true, true, true}, 1.0, 400},   // sparse
-        Config{{40, 40, 40}, {true, false, true}, 1.0, 30},      // very sparse: big cells
+        Config{{7.3, 7.3, 7.3}, {true, true, true}, 1.0, 400},  // sparse
+        Config{{40, 40, 40}, {true, false, true}, 1.0, 30},     // very sparse: big cells
         Config{{20, 20, 20}, {true, true, true}, 1.0, 9000}));  // two chunks, parallel
 
 TEST(NeighbourList, ReusedWithinHalfTheSkinAndStillExact) {

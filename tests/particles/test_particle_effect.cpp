@@ -71,14 +71,16 @@ struct Case {
   const char* conservative;
   double gamma_dpd;
   std::array<bool, 3> periodic;
+  Vec3 box_um = Vec3(2.0, 2.4, 1.6);
+  double r_h_um = 0.2;
 };
 
 class EffectAgainstReference : public ::testing::TestWithParam<Case> {};
 
 TEST_P(EffectAgainstReference, AddsThePairAndWallForces) {
   const Case c = GetParam();
-  World w = suspension(Domain{Vec3(2.0, 2.4, 1.6), c.periodic}, 0.5, 0.2, 3);
-  const ParticleParams p = paper_particles(0.2, c.gamma_dpd, c.conservative);
+  World w = suspension(Domain{c.box_um, c.periodic}, 0.5, c.r_h_um, 3);
+  const ParticleParams p = paper_particles(c.r_h_um, c.gamma_dpd, c.conservative);
   ParticleEffect effect(0, p);
   effect.add_forces(w);
   expect_forces_near(w.points[0].f, reference_forces(w, p));
@@ -89,10 +91,12 @@ INSTANTIATE_TEST_SUITE_P(
     Forces, EffectAgainstReference,
     ::testing::Values(Case{"soft_sphere", 3.0, {true, true, true}},
                       Case{"soft_sphere", 1.5, {true, false, false}},
-                      Case{"hat", 3.0, {false, true, false}},
-                      Case{"hat", 0.0, {true, true, true}},
+                      Case{"hat", 3.0, {false, true, false}}, Case{"hat", 0.0, {true, true, true}},
                       Case{"none", 3.0, {false, false, false}},
-                      Case{"soft_sphere", 0.0, {true, true, false}}));
+                      Case{"soft_sphere", 0.0, {true, true, false}},
+                      // Several chunks, partners wrapping around the periodic axes.
+                      Case{"soft_sphere", 3.0, {true, true, true}, Vec3::Constant(21.0), 0.5},
+                      Case{"hat", 3.0, {true, false, true}, Vec3(15.0, 30.0, 20.0), 0.5}));
 
 TEST(ParticleEffect, NetForceIsZeroToRoundOff) {
   World w = suspension(Domain{Vec3::Constant(21.0), {true, true, true}}, 0.5, 0.5, 4);
@@ -201,6 +205,16 @@ TEST(ParticleEffect, HealthNamesNonFiniteValues) {
   EXPECT_TRUE(effect.health(w).empty());
   w.points[0].v[1].x() = std::nan("");
   EXPECT_EQ(effect.health(w), "1 DPs with non-finite velocity");
+}
+
+TEST(ParticleEffect, AnEmptySetIsFine) {
+  World w = two_points(Vec3(1, 1, 1), Vec3(1.3, 1, 1));
+  w.points[0].resize(0);
+  ParticleEffect effect(0, paper_particles(0.2, 3.0, "soft_sphere"));
+  effect.add_forces(w);
+  EXPECT_EQ(effect.last_pairs().pairs, 0u);
+  EXPECT_TRUE(effect.health(w).empty());
+  EXPECT_GT(effect.dt_bound_us(w), 0.0);
 }
 
 TEST(ParticleEffect, RejectsAWorldItCannotActOn) {

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 
@@ -8,7 +9,7 @@
 namespace cytosol::particles {
 namespace {
 
-const Domain kCube{Vec3::Constant(2.0), {true, true, true}};       // Table 3, no boundaries
+const Domain kCube{Vec3::Constant(2.0), {true, true, true}};          // Table 3, no boundaries
 const Domain kWalledCube{Vec3::Constant(2.0), {true, false, false}};  // boundaries in y and z
 
 TEST(Seeding, ParticleCountFromVolumeFraction) {
@@ -36,8 +37,8 @@ TEST(Seeding, UniformInTheBoxAndReproducible) {
 
 TEST(Seeding, RelaxationOfCoincidentSeedsStaysFiniteAndReachesContact) {
   std::vector<Vec3> x = seed_uniform(kCube, particle_count(0.45, 8.0, 0.2), 7);
-  x[1] = x[0];                              // exactly coincident
-  x[2] = x[0] + Vec3(1e-13, 0.0, 0.0);      // nearly coincident
+  x[1] = x[0];                               // exactly coincident
+  x[2] = x[0] + Vec3(1e-13, 0.0, 0.0);       // nearly coincident
   x[3] = x[4] = x[5] = Vec3(1.0, 1.0, 1.0);  // three on one spot
   const RelaxResult r = relax(kCube, x, paper_relaxation(0.2));
   for (const Vec3& p : x) ASSERT_TRUE(p.allFinite());
@@ -57,6 +58,22 @@ TEST(Seeding, SameSeedSameResult) {
   EXPECT_NE(a.seeding.x, run_replication(kWalledCube, 0.45, p, 12).seeding.x);
   EXPECT_EQ(a.seeding.seed, 11u);
   EXPECT_EQ(a.seeding.phi, 0.45);
+}
+
+TEST(Seeding, SameBitsOnAnyThreadCount) {
+  const Domain box{Vec3::Constant(22.0), {true, false, true}};
+  RelaxParams p = paper_relaxation(0.5);
+  p.max_iterations = 5;
+  const auto relaxed_with = [&](int threads) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    const Replication r = run_replication(box, 0.5, p, 4);
+    omp_set_num_threads(before);
+    return r.seeding.x;
+  };
+  const auto one = relaxed_with(1);
+  ASSERT_GT(one.size(), 8192u);  // several chunks
+  EXPECT_EQ(one, relaxed_with(2));
 }
 
 TEST(Seeding, WallsKeepTheRelaxedDpsInside) {

@@ -1,6 +1,9 @@
 """What the report's tests share: running report.py in-process, and reading tables out of its HTML."""
 
+import contextlib
+import io
 import sys
+import tempfile
 from html.parser import HTMLParser
 from pathlib import Path
 
@@ -13,7 +16,28 @@ import report  # noqa: E402
 def run_report(results_dir, out_dir, baseline=None):
     """report.py's exit status; the report lies in out_dir."""
     argv = [str(results_dir), "--out", str(out_dir)] + (["--baseline", str(baseline)] if baseline else [])
-    return report.main(argv)
+    with contextlib.redirect_stdout(io.StringIO()):
+        return report.main(argv)
+
+
+class RenderedEverything:
+    """A test-class mixin: setUpClass writes every synthetic result and renders their report.
+
+    Sets cls.tmp (a TemporaryDirectory), cls.results, cls.out (the report folder) and cls.code."""
+
+    @classmethod
+    def setUpClass(cls):
+        import synthetic
+
+        cls.tmp = tempfile.TemporaryDirectory()
+        root = Path(cls.tmp.name)
+        cls.results = synthetic.write(root / "results", synthetic.everything())
+        cls.out = root / "report"
+        cls.code = run_report(cls.results, cls.out)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
 
 
 class _Tables(HTMLParser):

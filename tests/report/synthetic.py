@@ -81,7 +81,8 @@ def empty_channel_viscosity(tier="full"):
     points, checks = [], []
     for h, dt, coll, prec in sweep:
         tau = 0.5 + 3 * 0.06 * (dt / 0.05)
-        err = (abs((2 * tau - 1) * (2 * tau - 3)) / h**2 if coll == "bgk" else 1e-15) + (3e-7 if prec == "f32" else 0)
+        err = abs((2 * tau - 1) * (2 * tau - 3)) / h**2 if coll == "bgk" else 1e-4 * dt / h
+        err += 3e-7 if prec == "f32" else 0
         eta = 1.2 * (1 + err)
         z = np.arange(int(h)) + 0.5
         u = 0.07 * np.minimum(z, h - z)
@@ -94,7 +95,9 @@ def empty_channel_viscosity(tier="full"):
                             {"z_um": list(z), "u_mm_s": list(u * (1 - err)), "u_analytic_mm_s": list(u)},
                             wall_s=wall, steps=steps, effects=("fluid", "walls", "external"), mlups=50.0))
         if coll == "trt" and prec == "f64" and tier == "full":
-            checks.append(check("viscosity_mPas", eta, 1.2, rel=0.01, at=params, unit="mPa s",
+            # as checks.cpp writes a check that covers several points: the case's `at`, not the point's
+            checks.append(check("viscosity_mPas", eta, 1.2, rel=0.01, at={"collision": "trt", "precision": "f64"},
+                                unit="mPa s",
                                 name="viscosity_mPas (every point of the sweep)",
                                 reference_name="text.empty_channel.viscosity_mPas"))
     paper_setting = {"grid_um": 1.0, "dt_us": 0.05, "collision": "trt", "precision": "f64", "channel_height_um": 21.0}
@@ -169,7 +172,8 @@ def drag_in_suspension(tier="full"):
     for phi in (0.45, 0.485, 0.5):
         name = f"table4.drag.phi{phi}.viscosity_mPas"
         eta = ref(name) * 0.97
-        points.append(point({"phi": phi, "r_h_um": 0.5, "gamma_dpd": 3.0}, {"viscosity_mPas": eta, "shear_rate_s": 40.0},
+        points.append(point({"phi": phi, "r_h_um": 0.5, "gamma_dpd": 3.0},
+                            {"viscosity_mPas": eta, "shear_rate_s": 40.0},
                             effects=("fluid", "walls", "membrane", "particles", "coupling", "external"), wall_s=100.0))
         checks.append(check("viscosity_mPas", eta, ref(name), rel=0.1, at={"phi": phi}, unit="mPa s",
                             reference_name=name))

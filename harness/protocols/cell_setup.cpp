@@ -1,0 +1,70 @@
+#include "harness/protocols/cell_setup.hpp"
+
+#include "solver/coupling/friction_rules.hpp"
+#include "solver/membrane/cell_points.hpp"
+#include "solver/membrane/membrane_effect.hpp"
+#include "solver/mesh/make_rbc.hpp"
+#include "solver/mesh/make_sphere.hpp"
+#include "solver/mesh/measures.hpp"
+
+namespace cytosol::harness {
+
+std::vector<KeySpec> membrane_parameters(const MembraneParams& d, const std::string& column) {
+  const std::string from = " (Table A2, " + column + ")";
+  return {
+      number("k_s", "nN/um", d.k_s, "stretching" + from, 0, 1e6),
+      number("k_b", "1e-18 J", d.k_b, "bending" + from, 0, 1e6),
+      number("k_al", "nN/um", d.k_al, "local area" + from, 0, 1e6),
+      number("k_ag", "nN/um", d.k_ag, "global area" + from, 0, 1e6),
+      number("k_v", "nN/um^2", d.k_v, "volume" + from, 0, 1e6),
+      number("k_visc", "nN us/um", 0.0, "membrane viscosity on each edge (beyond the paper)", 0, 1e6),
+      positive("node_mass_fg", "fg", 1.0, "mass of each mesh node", 1e6),
+      choice("coupling_rule", {"busik2018", "fixed"}, "busik2018",
+             "IB-DC friction: the group's rule for meshes, or coupling_fg_us"),
+      positive("coupling_fg_us", "nN s/m", 1.0, "IB-DC friction per node when the rule is fixed", 1e6),
+  };
+}
+
+std::vector<KeySpec> sphere_parameters() {
+  return {
+      positive("sphere_radius_um", "um", 3.0, "sphere radius R (Section 5.2.2: 3 um)", 1e3),
+      integer("sphere_nodes", 304, "mesh nodes (Table A2: 304, mean edge 0.66 um at R = 3)", 12, 1e7),
+  };
+}
+
+Mesh sphere_mesh(const Params& p) { return make_sphere(p.num("sphere_radius_um"), p.integer("sphere_nodes")); }
+
+std::vector<KeySpec> rbc_parameters() {
+  return {
+      integer("rbc_nodes", 1002, "mesh nodes (Table A2: 1002, mean edge 0.4 um)", 12, 1e7),
+      positive("rbc_diameter_um", "um", 7.82, "Evans-Fung diameter (Section 6: 7.82 um)", 1e3),
+  };
+}
+
+Mesh rbc_mesh(const Params& p) { return make_rbc(p.integer("rbc_nodes"), p.num("rbc_diameter_um")); }
+
+Cell add_cell(Scene& scene, const Params& p, const Mesh& mesh, const Vec3& centre_um) {
+  MembraneParams mp;
+  mp.k_s = p.num("k_s");
+  mp.k_b = p.num("k_b");
+  mp.k_al = p.num("k_al");
+  mp.k_ag = p.num("k_ag");
+  mp.k_v = p.num("k_v");
+  mp.k_visc = p.num("k_visc");
+  Cell c;
+  c.set = scene.world.points.size();
+  const Vec3 centres[] = {centre_um};
+  scene.world.points.push_back(make_cell_points(mesh, centres, "cell", p.num("node_mass_fg")));
+  scene.add(std::make_unique<MembraneEffect>(MembraneModel(mesh, mp), c.set, 1));
+  const AreaVolume av = area_and_volume(mesh);
+  c.area_um2 = av.area_um2;
+  c.volume_um3 = av.volume_um3;
+  c.mean_edge_um = mean_edge_length(mesh);
+  const double rho = p.num("density_fg_um3"), nu = p.num("viscosity_mPas") / rho;
+  c.gamma = p.str("coupling_rule") == "busik2018"
+                ? busik2018_gamma(static_cast<int>(mesh.nodes.size()), c.area_um2, nu, rho)
+                : p.num("coupling_fg_us");
+  return c;
+}
+
+}  // namespace cytosol::harness

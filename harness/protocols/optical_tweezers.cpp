@@ -1,0 +1,166 @@
+// The optical-tweezers experiment of Section 6 on the 1002-node RBC: equal and
+// opposite forces on the nodes nearest each end of the cell's long axis (x),
+// held until the axial and transversal diameters stop changing (Section 6.1,
+// Table A6); then, optionally, the release: the forces are removed and the
+// ratio of Eq. (7) decays, read as t_c (Section 6.2, Figure 6).
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "harness/measure/relaxation_fit.hpp"
+#include "harness/measure/steady_state.hpp"
+#include "harness/protocols/cell_setup.hpp"
+#include "harness/protocols/fluid_setup.hpp"
+#include "harness/protocols/registry.hpp"
+#include "solver/coupling/friction_coupling.hpp"
+#include "solver/external/point_loads.hpp"
+#include "solver/fluid/fluid_effect.hpp"
+#include "solver/scene/scene.hpp"
+
+namespace cytosol::harness {
+namespace {
+
+struct Diameters {
+  double axial, transversal;
+};
+
+Diameters diameters(const PointSet& nodes) {
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for (const auto& x : nodes.x)
+    for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], x[a]), hi[a] = std::max(hi[a], x[a]);
+  return {hi[0] - lo[0], hi[1] - lo[1]};
+}
+
+// Eq. (7): 1 at the release, 0 once the cell is round again (lambda = 1).
+double release_ratio(double lambda, double lambda_max) {
+  const double l2 = lambda * lambda, m2 = lambda_max * lambda_max;
+  return (l2 - 1) * (m2 + 1) / ((l2 + 1) * (m2 - 1));
+}
+
+// The `fraction` of nodes with the largest (sign +1) or smallest (-1) x.
+std::vector<std::size_t> end_nodes(const PointSet& nodes, double fraction, int sign) {
+  std::vector<std::size_t> idx(nodes.size());
+  std::iota(idx.begin(), idx.end(), std::size_t{0});
+  const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(fraction * nodes.size())));
+  std::partial_sort(idx.begin(), idx.begin() + n, idx.end(), [&](std::size_t a, std::size_t b) {
+    return sign * nodes.x[a].x() > sign * nodes.x[b].x();
+  });
+  idx.resize(n);
+  return idx;
+}
+
+PointOutcome run(const Params& p, Progress& progress) {
+  const Vec3 box(p.num("box_x_um"), p.num("box_y_um"), p.num("box_z_um"));
+  FluidSetup fs = fluid_setup(p, box, {false, false, false});
+  Scene scene;
+  scene.world.dt_us = fs.units.dt_us;
+  scene.world.domain.length_um = box;
+  auto& fluid = scene.add(std::make_unique<FluidEffect>(make_fluid(fs.params))).fluid();
+  const Cell cell = add_cell(scene, p, rbc_mesh(p), 0.5 * box);
+  const PointSet& nodes = scene.world.points[cell.set];
+  const double F = p.num("force_nN"), fraction = p.num("end_fraction");
+  auto& loads = scene.add(std::make_unique<PointLoads>());
+  loads.add({cell.set, end_nodes(nodes, fraction, +1), Vec3(F, 0, 0)});
+  loads.add({cell.set, end_nodes(nodes, fraction, -1), Vec3(-F, 0, 0)});
+  scene.add(std::make_unique<FrictionCoupling>(fluid, fs.units)).couple(cell.set, cell.gamma);
+  scene.check_time_step();
+
+  std::vector<double> t_us, d_a, d_t;
+  auto probe = [&] {
+    const Diameters d = diameters(nodes);
+    t_us.push_back(scene.world.time_us());
+    d_a.push_back(d.axial);
+    d_t.push_back(d.transversal);
+    return d.axial;
+  };
+  const auto ss = run_to_steady(scene, probe, p.integer("check_every"), p.num("steady_tol"),
+                                p.integer("min_steps"), p.integer("max_steps"), progress);
+  const Diameters stretched = diameters(nodes);
+  PointOutcome out;
+  out.measured["d_a_um"] = stretched.axial;
+  out.measured["d_t_um"] = stretched.transversal;
+  out.measured["stretch_converged"] = ss.converged ? 1.0 : 0.0;
+  out.measured["stretch_change_rel"] = ss.change_rel;
+  out.measured["coupling_gamma_fg_us"] = cell.gamma;
+  out.measured["loaded_nodes_per_end"] = double(loads.groups()[0].points.size());
+  out.series = {{"t_us", t_us}, {"d_a_um", d_a}, {"d_t_um", d_t}};
+  std::int64_t steps = ss.steps;
+
+  const double release_us = p.num("release_us");
+  if (release_us > 0) {
+    const double lambda_max = stretched.axial / stretched.transversal;
+    if (!(lambda_max > 1.0)) throw BadInput("the release needs a stretched cell (force_nN > 0)");
+    loads.clear();
+    const auto every = p.integer("release_sample_every");
+    const auto n = static_cast<std::int64_t>(std::ceil(release_us / scene.world.dt_us / every));
+    std::vector<double> t_s{0.0}, ratio{1.0};
+    const double t0 = scene.world.time_us();
+    progress.begin(n * every);
+    for (std::int64_t i = 0; i < n; ++i) {
+      scene.run(every);
+      const Diameters d = diameters(nodes);
+      t_s.push_back((scene.world.time_us() - t0) * 1e-6);
+      ratio.push_back(release_ratio(d.axial / d.transversal, lambda_max));
+      progress.update((i + 1) * every);
+    }
+    steps += n * every;
+    const RelaxationTimes tc = fit_relaxation(t_s, ratio, p.num("fit_window_us") * 1e-6);
+    out.measured["t_c_s"] = tc.t_c;
+    out.measured["t_c_free_s"] = tc.t_c_free;
+    out.measured["t_c_amplitude"] = tc.amplitude;
+    out.measured["t_1e_s"] = tc.t_1e;
+    out.measured["lambda_max"] = lambda_max;
+    out.measured["ratio_end"] = ratio.back();
+    out.series["t_s"] = t_s;
+    out.series["ratio"] = ratio;
+  }
+  out.effects = scene.effect_names();
+  out.steps = steps;
+  out.fluid_node_updates = double(fluid.nodes()) * steps;
+  out.by_effect_s = scene.cost_by_effect_s();
+  return out;
+}
+
+}  // namespace
+
+ProtocolSpec optical_tweezers_protocol() {
+  ProtocolSpec s;
+  s.name = "optical_tweezers";
+  s.doc = "Optical tweezers on the RBC (Section 6): equal and opposite forces on the nodes nearest "
+          "each end of x until the diameters are steady (Table A6), then optionally the release "
+          "and the decay of Eq. (7), read as t_c (Figure 6).";
+  s.parameters = concat(concat(concat(fluid_parameters(), rbc_parameters()),
+                               membrane_parameters(paper_rbc_params(), "RBC")), {
+      positive("box_x_um", "um", 32.0, "periodic box along the stretch", 1e4),
+      positive("box_y_um", "um", 20.0, "periodic box, transversal", 1e4),
+      positive("box_z_um", "um", 16.0, "periodic box along the cell's short axis", 1e4),
+      number("force_nN", "nN", 0.192, "stretching force on each end", 0.0, 100.0),
+      positive("end_fraction", "", 0.05, "fraction of the nodes, nearest each end, sharing the force", 0.5),
+      integer("check_every", 2000, "steps between probes of the diameters", 1, 1e7),
+      positive("steady_tol", "", 1e-4, "relative change of d_a per probe that counts as equilibrium", 1.0),
+      integer("min_steps", 20000, "steps before the equilibrium test may stop the stretch", 0, 1e9),
+      integer("max_steps", 400000, "the stretch stops here if not yet steady", 1, 1e10),
+      number("release_us", "us", 0.0, "time followed after the release; 0: no release", 0.0, 1e8),
+      integer("release_sample_every", 200, "steps between samples of Eq. (7)", 1, 1e7),
+      positive("fit_window_us", "us", 10000.0, "t_c is fitted over [0, fit_window] after the release", 1e9),
+  });
+  s.required_effects = {"fluid", "membrane", "coupling", "external"};
+  s.measures = {
+      {"d_a_um", "um", "axial diameter (extent along x) at equilibrium"},
+      {"d_t_um", "um", "transversal diameter (extent along y) at equilibrium"},
+      {"stretch_converged", "", "1 when the diameters met the steady criterion"},
+      {"stretch_change_rel", "", "relative change of d_a over the last probe"},
+      {"coupling_gamma_fg_us", "nN s/m", "IB-DC friction per node"},
+      {"loaded_nodes_per_end", "", "nodes sharing each end's force"},
+      {"t_c_s", "s", "fit of exp(-t / t_c) over the window"},
+      {"t_c_free_s", "s", "fit of A exp(-t / t_c) over the window"},
+      {"t_c_amplitude", "", "that A"},
+      {"t_1e_s", "s", "first time Eq. (7) falls below 1/e"},
+      {"lambda_max", "", "d_a / d_t just before the release"},
+      {"ratio_end", "", "Eq. (7) at the end of the release"},
+  };
+  s.run = run;
+  return s;
+}
+
+}  // namespace cytosol::harness

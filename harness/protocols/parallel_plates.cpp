@@ -1,0 +1,203 @@
+// The parallel-plate viscometer of Section 5.2.1 filled with a DP suspension
+// (Figure 2b; Tables A5, 5, 6, 7): the mirrored Couette geometry, a force in x
+// on the DPs of the middle layer, stationary DPs fixed at both walls against
+// slip. The viscosity is sigma / (2 slope) from the time-averaged slope of the
+// bulk profile, where the stress is sigma / 2 whatever the wall and forced
+// layers do; the paper's u_mid / h estimate is reported beside it
+// (harness/measure/couette.hpp).
+#include <cmath>
+#include <numbers>
+
+#include "harness/measure/couette.hpp"
+#include "harness/measure/line_fit.hpp"
+#include "harness/protocols/fluid_setup.hpp"
+#include "harness/protocols/registry.hpp"
+#include "solver/coupling/friction_coupling.hpp"
+#include "solver/external/point_loads.hpp"
+#include "solver/fluid/fluid_effect.hpp"
+#include "solver/particles/particle_effect.hpp"
+#include "solver/particles/seeding.hpp"
+#include "solver/scene/scene.hpp"
+
+namespace cytosol::harness {
+namespace {
+
+constexpr double kPa_per_sim_stress = 1e3;  // 1 nN/um^2 = 1000 Pa
+
+// Mean and standard error of a time series from the means of `blocks` blocks,
+// so correlated samples do not understate the error.
+std::pair<double, double> block_mean(const std::vector<double>& x, int blocks) {
+  const std::size_t per = x.size() / blocks;
+  if (per == 0) throw BadInput("average_steps / sample_every must give at least 10 samples");
+  std::vector<double> means;
+  for (int b = 0; b < blocks; ++b) {
+    double s = 0;
+    for (std::size_t i = b * per; i < (b + 1) * per; ++i) s += x[i];
+    means.push_back(s / per);
+  }
+  double m = 0, v = 0;
+  for (double b : means) m += b;
+  m /= blocks;
+  for (double b : means) v += (b - m) * (b - m);
+  return {m, std::sqrt(v / (blocks - 1) / blocks)};
+}
+
+PointOutcome run(const Params& p, Progress& progress) {
+  const double H = p.num("channel_height_um"), W = p.num("width_um");
+  FluidSetup fs = fluid_setup(p, Vec3(W, W, H), {false, false, true});
+  const int nz = fs.params.n[2];
+  if (nz % 2 == 0) throw BadInput("channel_height_um must be an odd number of grid cells");
+  const LatticeUnits& u = fs.units;
+  const double r_h = p.num("r_h_um"), phi = p.num("phi"), eta0 = p.num("viscosity_mPas");
+  const double sigma = p.num("layer_stress_Pa") / kPa_per_sim_stress;  // nN/um^2
+
+  Scene scene;
+  scene.world.dt_us = u.dt_us;
+  scene.world.domain.length_um = Vec3(W, W, H);
+  scene.world.domain.periodic = {true, true, false};
+
+  // Seeding: random at phi, relaxed with the conservative forces (Section 4).
+  const auto relaxed = particles::run_replication(scene.world.domain, phi,
+                                                  particles::paper_relaxation(r_h),
+                                                  static_cast<std::uint64_t>(p.integer("seed")));
+  PointSet dps;
+  dps.name = "dps";
+  dps.x = relaxed.seeding.x;
+  dps.resize(dps.x.size());
+  dps.mass_fg = p.num("dp_mass_fg");
+  dps.fixed.assign(dps.size(), 0);
+  const double wall_layer = p.num("wall_layer_rh") * r_h, half_forced = 0.5 * p.num("forced_layer_rh") * r_h;
+  std::vector<std::size_t> forced;
+  for (std::size_t i = 0; i < dps.size(); ++i) {
+    const double z = dps.x[i].z();
+    if (z < wall_layer || z > H - wall_layer) dps.fixed[i] = 1;
+    else if (std::abs(z - 0.5 * H) < half_forced) forced.push_back(i);
+  }
+  if (forced.empty()) throw BadInput("no DP lies in the forced middle layer; widen forced_layer_rh");
+  std::size_t n_fixed = 0;
+  for (auto f : dps.fixed) n_fixed += f;
+  scene.world.points.push_back(std::move(dps));
+
+  auto& fluid = scene.add(std::make_unique<FluidEffect>(make_fluid(fs.params))).fluid();
+  const double gamma_c = p.str("dp_coupling_rule") == "stokes"
+                             ? 6.0 * std::numbers::pi * eta0 * r_h
+                             : p.num("dp_coupling_fg_us");
+  auto cons = p.num("gamma_dpd") > 0 ? p.str("conservative") : p.str("conservative_without_dpd");
+  scene.add(std::make_unique<particles::ParticleEffect>(
+      0, particles::paper_particles(r_h, p.num("gamma_dpd"), cons)));
+  auto& loads = scene.add(std::make_unique<PointLoads>());
+  loads.add({0, forced, Vec3(sigma * W * W, 0, 0)});
+  scene.add(std::make_unique<FrictionCoupling>(fluid, u)).couple(0, gamma_c);
+  scene.check_time_step();
+
+  const auto warmup = p.integer("warmup_steps"), average = p.integer("average_steps"),
+             every = p.integer("sample_every");
+  progress.begin(warmup + average);
+  for (std::int64_t s = 0; s < warmup; s += every) {
+    scene.run(every);
+    progress.update(s + every);
+  }
+  // The bulk of each half, between the fixed wall layer and the forced layer,
+  // where the shear stress is sigma / 2 whatever the layers do.
+  std::vector<double> z_fit;
+  std::vector<int> k_fit;
+  for (int k = 0; k < nz / 2; ++k) {
+    const double z = (k + 0.5) * u.agrid_um;
+    if (z > wall_layer + r_h && z < 0.5 * H - half_forced - r_h) z_fit.push_back(z), k_fit.push_back(k);
+  }
+  if (z_fit.size() < 2) throw BadInput("the channel has fewer than two fluid layers between the wall and forced layers");
+  std::vector<double> u_mid, slope, profile(nz, 0.0);
+  for (std::int64_t s = 0; s < average; s += every) {
+    scene.run(every);
+    const auto layers = layer_mean_ux(fluid);
+    std::vector<double> u_fit;
+    // Mirror the upper half onto the lower one: twice the samples, same stress.
+    for (int k : k_fit) u_fit.push_back(0.5 * u.velocity_from_lattice(layers[k] + layers[nz - 1 - k]));
+    slope.push_back(fit_line(z_fit, u_fit).slope);
+    u_mid.push_back(u.velocity_from_lattice(layers[nz / 2]));
+    for (int k = 0; k < nz; ++k) profile[k] += u.velocity_from_lattice(layers[k]) / double(average / every);
+    progress.update(warmup + s + every);
+  }
+  const auto [um, um_err] = block_mean(u_mid, 10);
+  const auto [sl, sl_err] = block_mean(slope, 10);
+  const double h = 0.5 * H;
+  PointOutcome out;
+  out.effects = scene.effect_names();
+  out.steps = warmup + average;
+  out.fluid_node_updates = double(fluid.nodes()) * out.steps;
+  out.by_effect_s = scene.cost_by_effect_s();
+  const double eta = couette_viscosity_from_slope(sigma, sl);
+  out.measured["viscosity_mPas"] = eta;
+  out.measured["viscosity_mPas_stderr"] = eta * sl_err / sl;
+  out.measured["shear_rate_s"] = sl * 1e6;
+  out.measured["relative_viscosity"] = eta / eta0;
+  const double eta_uh = couette_viscosity(sigma, h, um, 2.0 * half_forced);
+  out.measured["viscosity_uh_mPas"] = eta_uh;
+  out.measured["viscosity_uh_mPas_stderr"] = eta_uh * um_err / um;
+  out.measured["shear_rate_uh_s"] = um / h * 1e6;
+  std::vector<double> z_um, u_mm_s, u_mid_mm_s;
+  for (int k = 0; k < nz; ++k) z_um.push_back((k + 0.5) * u.agrid_um), u_mm_s.push_back(profile[k] * 1e3);
+  for (double v : u_mid) u_mid_mm_s.push_back(v * 1e3);
+  out.measured["n_particles"] = double(scene.world.points[0].size());
+  out.measured["n_fixed"] = double(n_fixed);
+  out.measured["n_forced"] = double(forced.size());
+  out.measured["coupling_gamma_fg_us"] = gamma_c;
+  out.series = {{"z_um", z_um}, {"u_mm_s", u_mm_s}, {"u_mid_mm_s", u_mid_mm_s}};
+  return out;
+}
+
+}  // namespace
+
+ProtocolSpec parallel_plates_protocol() {
+  ProtocolSpec s;
+  s.name = "parallel_plates";
+  s.doc = "Mirrored Couette filled with a DP suspension (Section 5.2.1, Figure 2b): force in x on "
+          "the DPs of the middle layer, DPs fixed at the walls; viscosity from the force per area "
+          "and the time-averaged shear rate of the bulk (also u_mid / h).";
+  s.parameters = concat(fluid_parameters(), {
+      positive("channel_height_um", "um", 21.0, "H, wall to wall; an odd number of grid cells", 1e4),
+      positive("width_um", "um", 10.0, "periodic extent in x and y", 1e4),
+      positive("layer_stress_Pa", "Pa", 0.5, "total force on the forced DPs per wall area", 1e3),
+      positive("phi", "", 0.5, "DP volume fraction", 0.74),
+      positive("r_h_um", "um", 0.5, "DP radius", 10.0),
+      number("gamma_dpd", "nN s/m", 3.0, "DPD friction, gamma_par = gamma_perp", 0.0, 1e3),
+      choice("conservative", {"hat", "soft_sphere", "none"}, "hat",
+             "DP-DP repulsion with DPD (Table A3)"),
+      choice("conservative_without_dpd", {"hat", "soft_sphere", "none"}, "soft_sphere",
+             "DP-DP repulsion when gamma_dpd = 0 (Figure 5: soft sphere)"),
+      positive("dp_mass_fg", "fg", 1.0, "DP mass", 1e6),
+      choice("dp_coupling_rule", {"stokes", "fixed"}, "stokes",
+             "DP-fluid friction: 6 pi eta r_h, or dp_coupling_fg_us"),
+      positive("dp_coupling_fg_us", "nN s/m", 1.0, "DP-fluid friction when the rule is fixed", 1e6),
+      positive("wall_layer_rh", "r_h", 2.0, "DPs this close to a wall (in r_h) are held fixed", 100),
+      positive("forced_layer_rh", "r_h", 2.0, "thickness (in r_h) of the forced middle layer", 100),
+      integer("seed", 1, "seed of the random seeding", 0, 1e15),
+      [] {
+        KeySpec g;
+        g.key = "group";
+        g.kind = Kind::string;
+        g.default_value = "";
+        g.doc = "a label that selects points in checks and figures (e.g. the paper's table); no physics";
+        return g;
+      }(),
+      integer("warmup_steps", 10000, "steps before averaging", 0, 1e9),
+      integer("average_steps", 20000, "steps averaged over", 10, 1e9),
+      integer("sample_every", 100, "steps between samples of the profile", 1, 1e9),
+  });
+  s.required_effects = {"fluid", "walls", "particles", "coupling", "external"};
+  s.measures = {
+      {"viscosity_mPas", "mPa s", "sigma / (2 slope), slope of the bulk profile between the wall and forced layers, time-averaged"},
+      {"shear_rate_s", "1/s", "that bulk slope"},
+      {"relative_viscosity", "", "viscosity over the fluid's"},
+      {"viscosity_uh_mPas", "mPa s", "sigma (h - t/4) / (2 u_mid), the paper's u / h with the fixed layers inside h"},
+      {"shear_rate_uh_s", "1/s", "u_mid / h"},
+      {"n_particles", "", "DPs in the channel"},
+      {"n_fixed", "", "DPs held fixed at the walls"},
+      {"n_forced", "", "DPs carrying the applied force"},
+      {"coupling_gamma_fg_us", "nN s/m", "DP-fluid friction used"},
+  };
+  s.run = run;
+  return s;
+}
+
+}  // namespace cytosol::harness

@@ -1,0 +1,81 @@
+// The velocity the IB-DC coupling reads. It must be that of the populations the
+// coming collision starts from, without a half-force term: the stored field
+// (j + F/2) / rho lags the last force by half of it, and a friction fed back
+// through that lag grows instead of damping once a few coupled points share a
+// node (a point set of 0.5 points per node at gamma dt / m = 0.05 diverged in a
+// few hundred steps; reading the streamed populations, it decays at any
+// friction per node up to gamma dt / (rho agrid^3) = 1.5).
+// Computed at the nodes asked for when the points are few (a sphere in a large
+// box), or for the whole lattice in one pass when they are many (a suspension).
+#include "solver/fluid/lb_fluid.hpp"
+
+namespace cytosol {
+
+using namespace d3q19;
+
+template <class T>
+Vec3 LbFluid<T>::streamed_velocity(int x, int y, int z) const {
+  const std::int64_t site = box_.site(x, y, z);
+  double rho = 1.0;
+  Vec3 j = Vec3::Zero();
+  for (int q = 0; q < Q; ++q) {
+    double f;
+    if (!odd_next_) {
+      f = population(q)[site];  // natural slots: the odd sweep already streamed them in
+    } else {
+      const PullLink link = box_.pull(x, y, z, q);
+      f = link.bounced ? population(q)[site] + link.shift : population(opposite(q))[link.site];
+    }
+    rho += f;
+    j += f * Vec3(c[q][0], c[q][1], c[q][2]);
+  }
+  return j / rho;
+}
+
+template <class T>
+const double* LbFluid<T>::streamed_velocity_field(int axis) const {
+  const std::int64_t nodes = box_.nodes();
+  if (!streamed_field_valid_) {
+    streamed_field_.resize(3 * nodes);
+    double* const out = streamed_field_.data();
+    const int nx = box_.n()[0], ny = box_.n()[1];
+#pragma omp parallel for schedule(static) if (threaded())
+    for (int row = 0; row < box_.rows(); ++row) {
+      const int y = row % ny, z = row / ny;
+      const RunLinks links = run_links(y, z);
+      const T* pop[Q];
+      T shift[Q];
+      for (int q = 0; q < Q; ++q) {
+        pop[q] = population(links.slot[q]) + links.site[q];
+        shift[q] = T(links.shift[q]);
+      }
+      const std::int64_t first = box_.row_start(row);
+      // The interior of the row in one vector loop; the end nodes' x-links wrap or bounce.
+#pragma omp simd
+      for (int x = 1; x < nx - 1; ++x) {
+        double rho = 1.0, j[3] = {0.0, 0.0, 0.0};
+#pragma GCC unroll 19
+        for (int q = 0; q < Q; ++q) {
+          const double f = pop[q][x] + shift[q];
+          rho += f;
+#pragma GCC unroll 3
+          for (int a = 0; a < 3; ++a) j[a] += c[q][a] * f;
+        }
+        for (int a = 0; a < 3; ++a) out[a * nodes + first + x] = j[a] / rho;
+      }
+      for (int x : {0, nx - 1}) {
+        const Vec3 u = streamed_velocity(x, y, z);
+        for (int a = 0; a < 3; ++a) out[a * nodes + first + x] = u[a];
+      }
+    }
+    streamed_field_valid_ = true;
+  }
+  return streamed_field_.data() + axis * nodes;
+}
+
+template const double* LbFluid<double>::streamed_velocity_field(int) const;
+template const double* LbFluid<float>::streamed_velocity_field(int) const;
+template Vec3 LbFluid<double>::streamed_velocity(int, int, int) const;
+template Vec3 LbFluid<float>::streamed_velocity(int, int, int) const;
+
+}  // namespace cytosol

@@ -1,0 +1,91 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "solver/coupling/friction_coupling.hpp"
+#include "solver/fluid/fluid_effect.hpp"
+#include "solver/scene/scene.hpp"
+
+using namespace cytosol;
+
+namespace {
+struct CoupledBox {
+  Scene scene;
+  Fluid* fluid = nullptr;
+  LatticeUnits units{1.0, 0.05, 1.0};
+
+  CoupledBox(int n, std::array<bool, 3> walls, std::size_t points, double gamma, unsigned seed) {
+    FluidParams fp;
+    fp.n = {n, n, n};
+    fp.tau = units.tau(1.2);
+    for (int k = 0; k < 3; ++k) fp.walls[k].present = walls[k];
+    scene.world.dt_us = units.dt_us;
+    scene.world.domain.length_um = Vec3::Constant(n);
+    for (int k = 0; k < 3; ++k) scene.world.domain.periodic[k] = !walls[k];
+    PointSet p;
+    p.name = "points";
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> pos(0.3, n - 0.3), vel(-0.01, 0.01);
+    for (std::size_t i = 0; i < points; ++i) {
+      p.x.emplace_back(pos(rng), pos(rng), pos(rng));
+      p.v.emplace_back(vel(rng), vel(rng), vel(rng));
+    }
+    p.f.assign(points, Vec3::Zero());
+    scene.world.points.push_back(p);
+    fluid = &scene.add(std::make_unique<FluidEffect>(make_fluid(fp))).fluid();
+    scene.add(std::make_unique<FrictionCoupling>(*fluid, units)).couple(0, gamma);
+  }
+  // Physical momentum (fg um/us) of fluid plus points.
+  Vec3 momentum() const {
+    Vec3 P = fluid->total_momentum() * units.mass_fg() * units.agrid_um / units.dt_us;
+    for (const auto& v : scene.world.points[0].v) P += scene.world.points[0].mass_fg * v;
+    return P;
+  }
+  double point_kinetic_energy() const {
+    double e = 0;
+    for (const auto& v : scene.world.points[0].v) e += 0.5 * v.squaredNorm();
+    return e;
+  }
+};
+}  // namespace
+
+TEST(FrictionCoupling, ConservesTotalMomentumInAPeriodicBox) {
+  CoupledBox box(8, {false, false, false}, 300, 1.0, 7);
+  const Vec3 P0 = box.momentum();
+  box.scene.run(200);
+  const Vec3 P1 = box.momentum();
+  EXPECT_LT((P1 - P0).norm(), 1e-10 * (1.0 + P0.norm())) << P0.transpose() << " -> " << P1.transpose();
+}
+
+TEST(FrictionCoupling, PointsAtRestInAFluidAtRestStayAtRest) {
+  CoupledBox box(6, {true, true, true}, 50, 1.0, 3);
+  for (auto& v : box.scene.world.points[0].v) v.setZero();
+  const auto x0 = box.scene.world.points[0].x;
+  box.scene.run(100);
+  for (std::size_t i = 0; i < x0.size(); ++i) EXPECT_EQ(box.scene.world.points[0].x[i], x0[i]);
+}
+
+TEST(FrictionCoupling, DissipatesAndStaysBoundedNearWallsAndInDenseSets) {
+  // A dense set (about 2 points per node) close to the walls: the coupling must
+  // damp relative motion, never amplify it.
+  CoupledBox box(6, {false, false, true}, 450, 1.0, 11);
+  const double e0 = box.point_kinetic_energy();
+  box.scene.run(400);
+  EXPECT_NO_THROW(box.scene.check_health());
+  EXPECT_LT(box.point_kinetic_energy(), e0);
+}
+
+TEST(FrictionCoupling, RelaxesAPointToTheFluidVelocity) {
+  CoupledBox box(8, {false, false, false}, 1, 1.0, 5);
+  box.fluid->initialise(1.0, Vec3(box.units.velocity_to_lattice(0.01), 0, 0));
+  box.scene.world.points[0].v[0].setZero();
+  box.scene.run(400);
+  // One point barely disturbs 512 nodes: it ends at the common velocity.
+  const double u_common = 0.01 * 512.0 / (512.0 + 1.0);
+  EXPECT_NEAR(box.scene.world.points[0].v[0].x(), u_common, 1e-4 * 0.01);
+}
+
+TEST(FrictionCoupling, RefusesATimeStepPastItsBound) {
+  CoupledBox box(4, {false, false, false}, 1, 100.0, 1);  // gamma dt / m = 5
+  EXPECT_THROW(box.scene.check_time_step(), std::invalid_argument);
+}

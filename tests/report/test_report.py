@@ -1,0 +1,136 @@
+"""The report renders every synthetic case: summary counts, diff tables, figures, accuracy against cost."""
+
+import json
+import tempfile
+import unittest
+from collections import Counter
+from pathlib import Path
+
+import support  # first: puts reports/ on the path
+import synthetic
+
+import accuracy
+import figures
+import names
+from results import References, load_results
+
+
+def expected_counts(results_dir):
+    """The check statuses counted straight from the result files."""
+    files = [json.loads(p.read_text()) for p in Path(results_dir).glob("*.json")]
+    return Counter(c["status"] for f in files for c in f["checks"]), files
+
+
+class ReportTest(support.RenderedEverything, unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        super().setUpClass()
+        cls.html = (cls.out / "index.html").read_text()
+        cls.md = (cls.out / "report.md").read_text()
+
+    def test_exit_status_without_baseline_is_zero(self):
+        self.assertEqual(self.code, 0)
+        self.assertIn("No baseline given", self.html)
+        self.assertIn("No baseline given", self.md)
+
+    def test_summary_counts_match_the_result_files(self):
+        statuses, files = expected_counts(self.results)
+        self.assertGreater(statuses["FAIL"], 0)  # the synthetic set has one of each kind worth counting
+        self.assertGreater(statuses["XFAIL"], 0)
+        self.assertGreater(statuses["SKIP"], 0)
+        summary = support.summary_table(self.html)
+        expected = {"cases": len({f["case"] for f in files}), "result files": len(files),
+                    "checks": sum(statuses.values()), "passed": statuses["PASS"], "failed": statuses["FAIL"],
+                    "expected failures (XFAIL)": statuses["XFAIL"], "skipped": statuses["SKIP"],
+                    "errors": statuses["ERROR"]}
+        for label, n in expected.items():
+            self.assertEqual(summary[label], str(n), label)
+            self.assertIn(f"| {label} | {n} |", self.md)
+
+    def test_every_result_has_its_sections(self):
+        for r in load_results(self.results):
+            tables = support.read_html(self.html)[0]
+            rows = tables[f"checks-{r.name}"]
+            self.assertEqual(len(rows) - 1, len(r.checks), r.name)
+            self.assertIn(f"{r.name}: {r.data['title']}", self.md)
+        self.assertIn("Assumptions", self.md)
+        self.assertIn("time in fluid", self.md)
+
+    def test_diff_table_gives_difference_and_tolerance(self):
+        rows = support.read_html(self.html)[0]["checks-stokes_drag_box_sweep.full"]
+        header, first = rows[0], dict(zip(rows[0], rows[1]))
+        self.assertEqual(header[:8], ["check", "at", "measured", "paper", "unit", "difference", "tolerance", "status"])
+        self.assertIn("%", first["difference"])
+        self.assertEqual(first["tolerance"], "rel 0.03")
+        self.assertIn("Table 2", first["reference"])
+
+    def test_a_check_over_several_points_names_its_point(self):
+        rows = support.read_html(self.html)[0]["checks-empty_channel_viscosity.full"]
+        sweep = [r[1] for r in rows if r[0] == "viscosity_mPas (every point of the sweep)"]
+        self.assertEqual(len(sweep), 20)
+        self.assertEqual(len(set(sweep)), 20, "each row should name its own point")
+        self.assertIn("channel_height_um = 5", sweep[0])
+
+    def test_every_figure_is_drawn(self):
+        images = support.read_html(self.html)[1]
+        self.assertTrue(images)
+        for src in images:
+            self.assertTrue((self.out / src).stat().st_size > 1000, src)
+        self.assertNotIn("not drawn:", self.md)
+        drawn = {Path(src).name.split(".")[0] for src in images}
+        self.assertEqual(set(figures.REGISTRY) - drawn, set(), "a registered case drew nothing")
+
+    def test_every_registered_case_has_synthetic_data(self):
+        self.assertEqual(set(figures.REGISTRY) - set(synthetic.CASES), set())
+
+    def test_accuracy_against_cost(self):
+        self.assertTrue((self.out / "empty_channel_viscosity.full.accuracy_cost.png").exists())
+        self.assertFalse((self.out / "empty_channel_viscosity.quick.accuracy_cost.png").exists())
+        full = next(r for r in load_results(self.results) if r.name == "empty_channel_viscosity.full")
+        s = accuracy.study(full)
+        self.assertEqual((s.error, s.tolerance), ("viscosity_error_rel", 0.01))
+        ok = [p for p in full.points if p["measured"]["viscosity_error_rel"] <= 0.01]
+        cheapest = min(ok, key=lambda p: p["cost"]["wall_s"])["parameters"]
+        self.assertIn(names.settings(cheapest, s.knobs), accuracy.sentence(s))
+        self.assertIn(accuracy.sentence(s), self.md)
+        front = accuracy.pareto(s)
+        self.assertTrue(front["wall_s"].is_monotonic_increasing)
+        self.assertTrue(front["viscosity_error_rel"].is_monotonic_decreasing)
+
+
+class FigureTest(unittest.TestCase):
+    def test_a_result_without_the_expected_shape_is_skipped_not_fatal(self):
+        r = synthetic.rbc_release()
+        for p in r["points"]:
+            p["series"] = {}
+            p["measured"] = {}
+        with tempfile.TemporaryDirectory() as tmp:
+            [res] = load_results(synthetic.write(Path(tmp) / "r", [r]))
+            drawn = figures.draw_case(res, References(synthetic.REPO / "reference" / "paper.json"), tmp)
+        self.assertEqual([d.png for d in drawn], [None])
+        self.assertIn("no point has the series", drawn[0].note)
+
+    def test_an_unregistered_case_has_no_figures(self):
+        r = synthetic.rbc_release()
+        r["case"] = "something_new"
+        with tempfile.TemporaryDirectory() as tmp:
+            support.run_report(synthetic.write(Path(tmp) / "r", [r]), Path(tmp) / "out")
+            self.assertIn("something_new.full", (Path(tmp) / "out" / "report.md").read_text())
+
+
+class NamesTest(unittest.TestCase):
+    def test_axis_labels_carry_units(self):
+        self.assertEqual(names.axis_label("viscosity_mPas"), "viscosity (mPa s)")
+        self.assertEqual(names.axis_label("shear_rate_s"), "shear rate (1/s)")
+        self.assertEqual(names.axis_label("r_h_um"), "r_h (µm)")
+        self.assertEqual(names.axis_label("t_s"), "t (s)")
+        self.assertEqual(names.axis_label("boundary_effect_pct"), "boundary effect (%)")
+        self.assertEqual(names.axis_label("viscosity_error_rel"), "relative viscosity error")
+
+    def test_difference_is_absolute_and_relative(self):
+        self.assertEqual(names.difference(1.212, 1.2), "+0.012 (+1%)")
+        self.assertEqual(names.difference(None, 1.2), "–")
+
+
+if __name__ == "__main__":
+    unittest.main()
