@@ -75,7 +75,9 @@ void Scene::check_health() const {
     std::string why = e->health(world);
     if (!why.empty()) {
       std::ostringstream msg;
-      msg << e->name() << ": " << why << " at step " << world.step;
+      const std::string prefix = std::string(e->name()) + ":";
+      if (why.rfind(prefix, 0) != 0) msg << prefix << " ";  // effects may name themselves
+      msg << why << " at step " << world.step;
       throw Unstable(msg.str());
     }
   }

@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/scene/scene.hpp"
+
+using namespace cytosol;
+
+namespace {
+// A linear spring to the origin on every point: k x. Velocity Verlet must keep
+// its energy bounded and hit the analytic period.
+class Spring final : public Effect {
+ public:
+  explicit Spring(double k) : k_(k) {}
+  std::string_view name() const override { return "spring"; }
+  void add_forces(World& w) override {
+    for (auto& set : w.points)
+      for (std::size_t i = 0; i < set.size(); ++i) set.f[i] -= k_ * set.x[i];
+  }
+  double dt_bound_us(const World& w) const override { return 2.0 * std::sqrt(w.points[0].mass_fg / k_); }
+  std::string health(const World& w) const override {
+    return w.points[0].x[0].norm() > 10 ? "amplitude " + std::to_string(w.points[0].x[0].norm()) : "";
+  }
+
+ private:
+  double k_;
+};
+
+Scene one_point(double k, double dt) {
+  Scene s;
+  s.world.dt_us = dt;
+  PointSet p;
+  p.name = "p";
+  p.x = {Vec3(1, 0, 0)};
+  p.resize(1);
+  s.world.points.push_back(p);
+  s.add(std::make_unique<Spring>(k));
+  return s;
+}
+}  // namespace
+
+TEST(Scene, VelocityVerletFollowsTheHarmonicOscillator) {
+  Scene s = one_point(1.0, 0.01);
+  const double period = 2 * M_PI;
+  s.run(static_cast<std::int64_t>(std::round(period / 0.01)));
+  EXPECT_NEAR(s.world.points[0].x[0].x(), 1.0, 1e-3);
+  EXPECT_GT(s.cost_by_effect_s().count("spring"), 0u);
+}
+
+TEST(Scene, FixedPointsDoNotMove) {
+  Scene s = one_point(1.0, 0.01);
+  s.world.points[0].fixed = {1};
+  s.run(100);
+  EXPECT_EQ(s.world.points[0].x[0], Vec3(1, 0, 0));
+}
+
+TEST(Scene, RefusesATimeStepPastAnEffectsBound) {
+  Scene s = one_point(1.0, 2.5);  // bound 2 sqrt(m / k) = 2
+  try {
+    s.check_time_step();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("spring"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("2"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Scene, WatchdogNamesTheEffectAndTheStep) {
+  Scene s = one_point(1.0, 2.5);  // unstable: the amplitude grows
+  s.watch_every = 1;
+  try {
+    s.run(100);
+    FAIL();
+  } catch (const Unstable& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("spring: amplitude", 0), 0u) << m;
+    EXPECT_NE(m.find("at step"), std::string::npos) << m;
+  }
+}
