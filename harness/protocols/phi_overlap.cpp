@@ -7,6 +7,8 @@
 #include <limits>
 
 #include "harness/protocols/registry.hpp"
+#include "solver/confinement/cell_overlap.hpp"
+#include "solver/mesh/make_rbc.hpp"
 #include "solver/particles/seeding.hpp"
 
 namespace cytosol::harness {
@@ -29,26 +31,43 @@ PointOutcome run(const Params& p, Progress& progress) {
   std::size_t n_pairs_max = 0, converged = 0, n = 0;
   double iterations = 0;
   std::vector<double> d_min_each, n_pairs_each;
+  // The RBC column: seeded in the box inscribed in the 1002-node cell and relaxed
+  // against its (fixed) membrane with the inner repulsion of Table A4.
+  const bool in_rbc = p.str("boundaries") == "rbc";
+  if (in_rbc != (p.has_effect("membrane") && p.has_effect("confinement")))
+    throw BadInput("boundaries = rbc goes with the effects membrane and confinement, and only it");
+  const Mesh rbc = in_rbc ? make_rbc(p.integer("rbc_nodes")) : Mesh{};
+  std::size_t leaks = 0;
   progress.begin(reps);
   for (int r = 0; r < reps; ++r) {
-    const auto rep = particles::run_replication(box, phi, relax, seed0 + static_cast<std::uint64_t>(r));
-    d_min = std::min(d_min, rep.overlap.d_min_um);
-    n_pairs_max = std::max(n_pairs_max, rep.overlap.n_pairs);
-    converged += rep.relax.converged ? 1 : 0;
-    iterations += rep.relax.iterations;
-    n = rep.seeding.x.size();
-    d_min_each.push_back(rep.overlap.d_min_um);
-    n_pairs_each.push_back(static_cast<double>(rep.overlap.n_pairs));
+    const auto seed = seed0 + static_cast<std::uint64_t>(r);
+    particles::Overlap overlap;
+    particles::RelaxResult result;
+    if (in_rbc) {
+      const auto rep = confinement::rbc_overlap_replication(rbc, phi, r_h, seed);
+      overlap = rep.overlap, result = rep.cell.relax, n = rep.cell.seeding.x.size();
+      leaks += rep.cell.leaks;
+    } else {
+      const auto rep = particles::run_replication(box, phi, relax, seed);
+      overlap = rep.overlap, result = rep.relax, n = rep.seeding.x.size();
+    }
+    d_min = std::min(d_min, overlap.d_min_um);
+    n_pairs_max = std::max(n_pairs_max, overlap.n_pairs);
+    converged += result.converged ? 1 : 0;
+    iterations += result.iterations;
+    d_min_each.push_back(overlap.d_min_um);
+    n_pairs_each.push_back(static_cast<double>(overlap.n_pairs));
     progress.update(r + 1);
   }
   PointOutcome out;
-  out.effects = {"particles"};
+  out.effects = p.effects();
   out.steps = static_cast<std::int64_t>(iterations);
   out.measured["d_min_um"] = d_min;
   out.measured["n_pairs"] = static_cast<double>(n_pairs_max);
   out.measured["n_particles"] = static_cast<double>(n);
   out.measured["converged_fraction"] = static_cast<double>(converged) / reps;
   out.measured["iterations_mean"] = iterations / reps;
+  out.measured["leaks"] = static_cast<double>(leaks);
   out.series = {{"d_min_um", d_min_each}, {"n_pairs", n_pairs_each}};
   return out;
 }
@@ -64,19 +83,23 @@ ProtocolSpec phi_overlap_protocol() {
       positive("phi", "", 0.5, "target volume fraction of the DPs", 0.74),
       positive("r_h_um", "um", 0.2, "DP radius (Table 3: 0.2)", 10.0),
       positive("box_um", "um", 2.0, "cube side (Section 5.3: 2 um, the thickness of an RBC)", 100.0),
-      choice("boundaries", {"none", "yz"}, "none", "periodic cube, or walls on the y and z faces"),
+      choice("boundaries", {"none", "yz", "rbc"}, "none",
+             "periodic cube, walls on the y and z faces, or inside the RBC (box_um unused)"),
+      integer("rbc_nodes", 1002, "RBC mesh nodes (Table A2), for boundaries = rbc", 12, 1e7),
       choice("wall_model", {"mirror", "pair"}, "mirror",
              "DP-wall force: the pair soft sphere on the centre-wall distance (cutoff 2 r_h), or its mirror image (cutoff r_h)"),
       integer("replications", 10, "independent random seedings", 1, 1e6),
       integer("seed", 1, "seed of the first replication; replication r uses seed + r", 0, 1e15),
   };
   s.required_effects = {"particles"};
+  s.optional_effects = {"membrane", "confinement"};
   s.measures = {
       {"d_min_um", "um", "smallest pair distance over all replications"},
       {"n_pairs", "", "largest number of pairs closer than 2 r_h in any replication"},
       {"n_particles", "", "DPs per seeding, round(phi V / (4/3 pi r_h^3))"},
       {"converged_fraction", "", "fraction of relaxations that met the force tolerance"},
       {"iterations_mean", "", "mean relaxation iterations"},
+      {"leaks", "", "DPs outside the cell after relaxation, summed over replications (rbc)"},
   };
   s.run = run;
   return s;

@@ -19,7 +19,7 @@ double cross2(const Vec3& a, const Vec3& b) { return a.x() * b.y() - a.y() * b.x
 // relative to the ray's start; nullopt when the ray comes within eps of an edge or meets the
 // triangle within eps of the start (degenerate for parity).
 std::optional<int> crossing(const Vec3& a, const Vec3& b, const Vec3& c, double eps) {
-  // e_ab: twice the signed area of (p, a, b), the barycentric weight of c; and so on.
+  // Twice the signed areas of (p, b, c), (p, c, a), (p, a, b): the barycentric weights of a, b, c.
   const std::array<double, 3> e{cross2(b, c), cross2(c, a), cross2(a, b)};
   const std::array<double, 3> len{std::hypot(c.x() - b.x(), c.y() - b.y()),
                                   std::hypot(a.x() - c.x(), a.y() - c.y()),

@@ -6,6 +6,13 @@
 //
 // DPs are taken in their periodic image nearest the cell (Domain::separation from the centre
 // of the cell's node box): cells are unwrapped, DPs may sit in any image.
+//
+// What the node distance costs: a DP crossing a triangle meets no force where it is farther
+// than c* from all three nodes (edge_rule.hpp closes those holes), and a DP already closer to
+// a facet than the facet's neighbour nodes lie below its plane (about l^2 / 2R, l the edge and
+// R the curvature radius: ~0.03 um on a 2.5 um sphere) is pushed out through it. Coming from
+// inside it meets F*(c*) first, so only a DP placed there (a seed: cell_seeding.hpp keeps
+// seeds beyond c*) or driven hard through the barrier gets there; the leak count watches.
 #include <cstddef>
 #include <cstdint>
 #include <limits>
