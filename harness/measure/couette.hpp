@@ -19,6 +19,8 @@
 
 namespace cytosol::harness {
 
+constexpr double kPa_per_sim_stress = 1e3;  // 1 nN/um^2 = 1000 Pa
+
 inline double couette_viscosity(double sigma, double h, double u_mid, double layer_thickness) {
   return sigma * (h - 0.25 * layer_thickness) / (2.0 * u_mid);
 }

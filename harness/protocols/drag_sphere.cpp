@@ -11,7 +11,6 @@
 #include "harness/protocols/cell_setup.hpp"
 #include "solver/coupling/friction_coupling.hpp"
 #include "solver/external/point_loads.hpp"
-#include "solver/fluid/fluid_effect.hpp"
 #include "solver/membrane/membrane_effect.hpp"
 #include "solver/mesh/measures.hpp"
 #include "solver/scene/scene.hpp"
@@ -24,10 +23,8 @@ PointOutcome run(const Params& p, Progress& progress) {
   const double eta = p.num("viscosity_mPas");
   FluidSetup fs = fluid_setup(p, Vec3::Constant(L), {true, true, true});
   Scene scene;
-  scene.world.dt_us = fs.units.dt_us;
-  scene.world.domain.length_um = Vec3::Constant(L);
-  scene.world.domain.periodic = {false, false, false};
-  auto& fluid = scene.add(std::make_unique<FluidEffect>(make_fluid(fs.params))).fluid();
+  set_box(scene, fs);
+  auto& fluid = add_fluid(scene, fs);
   const Mesh mesh = sphere_mesh(p);
   const Cell sphere = add_cell(scene, p, mesh, Vec3::Constant(0.5 * L));
   std::vector<std::size_t> all_nodes(mesh.nodes.size());

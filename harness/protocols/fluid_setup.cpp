@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "solver/fluid/fluid_effect.hpp"
+
 namespace cytosol::harness {
 
 std::vector<KeySpec> fluid_parameters() {
@@ -23,7 +25,7 @@ std::vector<KeySpec> concat(std::vector<KeySpec> a, const std::vector<KeySpec>& 
 }
 
 FluidSetup fluid_setup(const Params& p, const Vec3& size_um, std::array<bool, 3> walls) {
-  FluidSetup s{LatticeUnits(p.num("grid_um"), p.num("dt_us"), p.num("density_fg_um3")), {}};
+  FluidSetup s{LatticeUnits(p.num("grid_um"), p.num("dt_us"), p.num("density_fg_um3")), {}, size_um};
   for (int k = 0; k < 3; ++k) {
     const double cells = size_um[k] / s.units.agrid_um;
     if (std::abs(cells - std::round(cells)) > 1e-9 || std::round(cells) < 1) {
@@ -40,6 +42,16 @@ FluidSetup fluid_setup(const Params& p, const Vec3& size_um, std::array<bool, 3>
   s.params.magic = p.num("magic");
   s.params.precision = p.str("precision") == "f32" ? Precision::f32 : Precision::f64;
   return s;
+}
+
+void set_box(Scene& scene, const FluidSetup& fs) {
+  scene.world.dt_us = fs.units.dt_us;
+  scene.world.domain.length_um = fs.box_um;
+  for (int k = 0; k < 3; ++k) scene.world.domain.periodic[k] = !fs.params.walls[k].present;
+}
+
+Fluid& add_fluid(Scene& scene, const FluidSetup& fs) {
+  return scene.add(std::make_unique<FluidEffect>(make_fluid(fs.params))).fluid();
 }
 
 }  // namespace cytosol::harness

@@ -6,6 +6,7 @@
 
 #include "harness/protocol.hpp"
 #include "solver/fluid/fluid.hpp"
+#include "solver/scene/scene.hpp"
 #include "solver/units/units.hpp"
 
 namespace cytosol::harness {
@@ -15,11 +16,17 @@ std::vector<KeySpec> fluid_parameters();
 struct FluidSetup {
   LatticeUnits units;
   FluidParams params;
+  Vec3 box_um;
 };
 
 // A box of `size_um` (a whole number of grid cells on each axis) with walls on
 // the axes flagged; throws BadInput when the box does not fit the grid.
 FluidSetup fluid_setup(const Params& p, const Vec3& size_um, std::array<bool, 3> walls);
+
+// The scene's time step and box, periodic on the axes without walls.
+void set_box(Scene& scene, const FluidSetup& fs);
+// Builds the lattice as the scene's fluid effect.
+Fluid& add_fluid(Scene& scene, const FluidSetup& fs);
 
 // Concatenates parameter lists (protocol-specific ones after the shared ones).
 std::vector<KeySpec> concat(std::vector<KeySpec> a, const std::vector<KeySpec>& b);

@@ -10,13 +10,10 @@
 #include "harness/protocols/fluid_setup.hpp"
 #include "harness/protocols/registry.hpp"
 #include "solver/external/layer_force.hpp"
-#include "solver/fluid/fluid_effect.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace cytosol::harness {
 namespace {
-
-constexpr double kPa_per_sim_stress = 1e3;  // 1 nN/um^2 = 1000 Pa
 
 PointOutcome run(const Params& p, Progress& progress) {
   const double H = p.num("channel_height_um"), W = p.num("width_um");
@@ -29,10 +26,8 @@ PointOutcome run(const Params& p, Progress& progress) {
   const int mid = nz / 2;
 
   Scene scene;
-  scene.world.dt_us = u.dt_us;
-  scene.world.domain.length_um = Vec3(W, W, H);
-  scene.world.domain.periodic = {true, true, false};
-  auto& fluid = scene.add(std::make_unique<FluidEffect>(make_fluid(fs.params))).fluid();
+  set_box(scene, fs);
+  auto& fluid = add_fluid(scene, fs);
   scene.add(std::make_unique<LayerForce>(fluid, 2, mid, Vec3(u.force_density_to_lattice(f_density), 0, 0)));
   scene.check_time_step();
 

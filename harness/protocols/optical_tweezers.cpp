@@ -14,7 +14,6 @@
 #include "harness/protocols/registry.hpp"
 #include "solver/coupling/friction_coupling.hpp"
 #include "solver/external/point_loads.hpp"
-#include "solver/fluid/fluid_effect.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace cytosol::harness {
@@ -53,9 +52,8 @@ PointOutcome run(const Params& p, Progress& progress) {
   const Vec3 box(p.num("box_x_um"), p.num("box_y_um"), p.num("box_z_um"));
   FluidSetup fs = fluid_setup(p, box, {false, false, false});
   Scene scene;
-  scene.world.dt_us = fs.units.dt_us;
-  scene.world.domain.length_um = box;
-  auto& fluid = scene.add(std::make_unique<FluidEffect>(make_fluid(fs.params))).fluid();
+  set_box(scene, fs);
+  auto& fluid = add_fluid(scene, fs);
   const Cell cell = add_cell(scene, p, rbc_mesh(p), 0.5 * box);
   const PointSet& nodes = scene.world.points[cell.set];
   const double F = p.num("force_nN"), fraction = p.num("end_fraction");

@@ -14,15 +14,12 @@
 #include "harness/protocols/registry.hpp"
 #include "solver/coupling/friction_coupling.hpp"
 #include "solver/external/point_loads.hpp"
-#include "solver/fluid/fluid_effect.hpp"
 #include "solver/particles/particle_effect.hpp"
 #include "solver/particles/seeding.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace cytosol::harness {
 namespace {
-
-constexpr double kPa_per_sim_stress = 1e3;  // 1 nN/um^2 = 1000 Pa
 
 // Mean and standard error of a time series from the means of `blocks` blocks,
 // so correlated samples do not understate the error.
@@ -52,9 +49,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   const double sigma = p.num("layer_stress_Pa") / kPa_per_sim_stress;  // nN/um^2
 
   Scene scene;
-  scene.world.dt_us = u.dt_us;
-  scene.world.domain.length_um = Vec3(W, W, H);
-  scene.world.domain.periodic = {true, true, false};
+  set_box(scene, fs);
 
   // Seeding: random at phi, relaxed with the conservative forces (Section 4).
   const auto relaxed = particles::run_replication(scene.world.domain, phi,
@@ -78,7 +73,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   for (auto f : dps.fixed) n_fixed += f;
   scene.world.points.push_back(std::move(dps));
 
-  auto& fluid = scene.add(std::make_unique<FluidEffect>(make_fluid(fs.params))).fluid();
+  auto& fluid = add_fluid(scene, fs);
   const double gamma_c = p.str("dp_coupling_rule") == "stokes"
                              ? 6.0 * std::numbers::pi * eta0 * r_h
                              : p.num("dp_coupling_fg_us");
