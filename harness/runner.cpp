@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <set>
 
 #include "harness/case_file.hpp"
@@ -69,15 +70,16 @@ std::string commit_id() {
 int run_case(const std::string& case_path, const std::string& reference_dir, const RunOptions& o) {
   Case c;
   std::vector<json> points;
+  std::optional<References> loaded;
   try {
-    const References refs(reference_dir);
-    c = load_case(case_path, refs);
+    loaded.emplace(reference_dir);
+    c = load_case(case_path, *loaded);
     points = resolve_points(c, o.tier, o.overrides);
   } catch (const CaseError& e) {
     std::cerr << "cytosol: " << e.what() << "\n";
     return 2;
   }
-  const References refs(reference_dir);
+  const References& refs = *loaded;
   json result = {{"case", c.name},         {"title", c.title},       {"source", c.source},
                  {"tier", o.tier},         {"protocol", c.protocol->name},
                  {"commit", commit_id()},  {"date", utc_now()},      {"assumed", c.assumed},
