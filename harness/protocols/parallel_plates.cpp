@@ -6,10 +6,10 @@
 // layers do; the paper's u_mid / h estimate is reported beside it
 // (harness/measure/couette.hpp).
 #include <cmath>
-#include <numbers>
 
 #include "harness/measure/couette.hpp"
 #include "harness/measure/line_fit.hpp"
+#include "harness/protocols/dp_setup.hpp"
 #include "harness/protocols/fluid_setup.hpp"
 #include "harness/protocols/registry.hpp"
 #include "solver/coupling/friction_coupling.hpp"
@@ -55,11 +55,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   const auto relaxed = particles::run_replication(scene.world.domain, phi,
                                                   particles::paper_relaxation(r_h),
                                                   static_cast<std::uint64_t>(p.integer("seed")));
-  PointSet dps;
-  dps.name = "dps";
-  dps.x = relaxed.seeding.x;
-  dps.resize(dps.x.size());
-  dps.mass_fg = p.num("dp_mass_fg");
+  PointSet dps = make_dp_set(relaxed.seeding.x, p);
   dps.fixed.assign(dps.size(), 0);
   const double wall_layer = p.num("wall_layer_rh") * r_h, half_forced = 0.5 * p.num("forced_layer_rh") * r_h;
   std::vector<std::size_t> forced;
@@ -74,12 +70,8 @@ PointOutcome run(const Params& p, Progress& progress) {
   scene.world.points.push_back(std::move(dps));
 
   auto& fluid = add_fluid(scene, fs);
-  const double gamma_c = p.str("dp_coupling_rule") == "stokes"
-                             ? 6.0 * std::numbers::pi * eta0 * r_h
-                             : p.num("dp_coupling_fg_us");
-  auto cons = p.num("gamma_dpd") > 0 ? p.str("conservative") : p.str("conservative_without_dpd");
-  scene.add(std::make_unique<particles::ParticleEffect>(
-      0, particles::paper_particles(r_h, p.num("gamma_dpd"), cons)));
+  const double gamma_c = dp_coupling_gamma(p);
+  scene.add(std::make_unique<particles::ParticleEffect>(0, dp_particles(p)));
   auto& loads = scene.add(std::make_unique<PointLoads>());
   loads.add({0, forced, Vec3(sigma * W * W, 0, 0)});
   scene.add(std::make_unique<FrictionCoupling>(fluid, u)).couple(0, gamma_c);
@@ -149,24 +141,12 @@ ProtocolSpec parallel_plates_protocol() {
   s.doc = "Mirrored Couette filled with a DP suspension (Section 5.2.1, Figure 2b): force in x on "
           "the DPs of the middle layer, DPs fixed at the walls; viscosity from the force per area "
           "and the time-averaged shear rate of the bulk (also u_mid / h).";
-  s.parameters = concat(fluid_parameters(), {
+  s.parameters = concat(concat(fluid_parameters(), dp_parameters({.phi = 0.5, .r_h_um = 0.5, .gamma_dpd = 3.0})), {
       positive("channel_height_um", "um", 21.0, "H, wall to wall; an odd number of grid cells", 1e4),
       positive("width_um", "um", 10.0, "periodic extent in x and y", 1e4),
       positive("layer_stress_Pa", "Pa", 0.5, "total force on the forced DPs per wall area", 1e3),
-      positive("phi", "", 0.5, "DP volume fraction", 0.74),
-      positive("r_h_um", "um", 0.5, "DP radius", 10.0),
-      number("gamma_dpd", "nN s/m", 3.0, "DPD friction, gamma_par = gamma_perp", 0.0, 1e3),
-      choice("conservative", {"hat", "soft_sphere", "none"}, "hat",
-             "DP-DP repulsion with DPD (Table A3)"),
-      choice("conservative_without_dpd", {"hat", "soft_sphere", "none"}, "soft_sphere",
-             "DP-DP repulsion when gamma_dpd = 0 (Figure 5: soft sphere)"),
-      positive("dp_mass_fg", "fg", 1.0, "DP mass", 1e6),
-      choice("dp_coupling_rule", {"stokes", "fixed"}, "stokes",
-             "DP-fluid friction: 6 pi eta r_h, or dp_coupling_fg_us"),
-      positive("dp_coupling_fg_us", "nN s/m", 1.0, "DP-fluid friction when the rule is fixed", 1e6),
       positive("wall_layer_rh", "r_h", 2.0, "DPs this close to a wall (in r_h) are held fixed", 100),
       positive("forced_layer_rh", "r_h", 2.0, "thickness (in r_h) of the forced middle layer", 100),
-      integer("seed", 1, "seed of the random seeding", 0, 1e15),
       [] {
         KeySpec g;
         g.key = "group";

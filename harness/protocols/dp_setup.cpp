@@ -1,0 +1,45 @@
+#include "harness/protocols/dp_setup.hpp"
+
+#include <numbers>
+
+namespace cytosol::harness {
+
+std::vector<KeySpec> dp_parameters(const DpDefaults& d) {
+  return {
+      positive("phi", "", d.phi, "DP volume fraction", 0.74),
+      positive("r_h_um", "um", d.r_h_um, "DP radius", 10.0),
+      number("gamma_dpd", "nN s/m", d.gamma_dpd, "DPD friction, gamma_par = gamma_perp", 0.0, 1e3),
+      choice("conservative", {"hat", "soft_sphere", "none"}, "hat",
+             "DP-DP repulsion with DPD (Table A3)"),
+      choice("conservative_without_dpd", {"hat", "soft_sphere", "none"}, "soft_sphere",
+             "DP-DP repulsion when gamma_dpd = 0 (Figure 5: soft sphere)"),
+      positive("dp_mass_fg", "fg", 1.0, "DP mass", 1e6),
+      choice("dp_coupling_rule", {"stokes", "fixed"}, "stokes",
+             "DP-fluid friction: 6 pi eta r_h, or dp_coupling_fg_us"),
+      positive("dp_coupling_fg_us", "nN s/m", 1.0, "DP-fluid friction when the rule is fixed", 1e6),
+      integer("seed", 1, "seed of the random seeding", 0, 1e15),
+  };
+}
+
+PointSet make_dp_set(const std::vector<Vec3>& x_um, const Params& p) {
+  PointSet dps;
+  dps.name = "dps";
+  dps.x = x_um;
+  dps.resize(dps.x.size());
+  dps.mass_fg = p.num("dp_mass_fg");
+  return dps;
+}
+
+particles::ParticleParams dp_particles(const Params& p) {
+  const double gamma = p.num("gamma_dpd");
+  const auto cons = gamma > 0 ? p.str("conservative") : p.str("conservative_without_dpd");
+  return particles::paper_particles(p.num("r_h_um"), gamma, cons);
+}
+
+double dp_coupling_gamma(const Params& p) {
+  return p.str("dp_coupling_rule") == "stokes"
+             ? 6.0 * std::numbers::pi * p.num("viscosity_mPas") * p.num("r_h_um")
+             : p.num("dp_coupling_fg_us");
+}
+
+}  // namespace cytosol::harness
