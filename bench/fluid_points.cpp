@@ -1,7 +1,10 @@
-// What the IB-DC coupling asks of the fluid each step: interpolate the velocity
-// at every point, then spread a force from each, for a sparse set (the paper's
-// sphere: 304 nodes on R = 3) and a dense one (a suspension, one point per node).
+// What the IB-DC coupling asks of the fluid each step, phase by phase: locate the
+// points' stencils, interpolate the velocity at every point, spread a force from
+// each; for a sparse set (the paper's sphere: 304 nodes on R = 3) and a dense one
+// (a suspension, one point per node, in random order). Timing the phases apart
+// shows which one limits the coupling.
 #include <benchmark/benchmark.h>
+#include <omp.h>
 
 #include <cmath>
 #include <random>
@@ -12,6 +15,8 @@
 namespace {
 
 using cytosol::Vec3;
+
+enum Phase { locate, interpolate, spread };
 
 void BM_FluidPoints(benchmark::State& state) {
   cytosol::FluidParams p;
@@ -30,28 +35,32 @@ void BM_FluidPoints(benchmark::State& state) {
                   3.0 * Vec3(sin_t * std::cos(phi), sin_t * std::sin(phi), cos_t));
     }
   } else {
-    for (int k = 0; k < 64; ++k)  // one point in each node's cell, in node order
-      for (int j = 0; j < 64; ++j)
-        for (int i = 0; i < 64; ++i) x.push_back(Vec3(i + unit(rng), j + unit(rng), k + unit(rng)));
+    for (int i = 0; i < 64 * 64 * 64; ++i) x.push_back(64.0 * Vec3(unit(rng), unit(rng), unit(rng)));
   }
   std::vector<Vec3> u(x.size()), F(x.size(), Vec3(1e-6, 0, 0));
-  fluid->step();
+  cytosol::PointStencils at;
+  fluid->locate(x, at);
+  const auto phase = static_cast<Phase>(state.range(1));
   for (auto _ : state) {
-    fluid->interpolate_velocity(x, u);
-    fluid->spread_force(x, F);
+    if (phase == locate) fluid->locate(x, at);
+    if (phase == interpolate) fluid->interpolate_velocity(at, u);
+    if (phase == spread) fluid->spread_force(at, F);
     benchmark::DoNotOptimize(u.data());
-    state.PauseTiming();
-    fluid->step();  // new populations: the streamed velocity must be computed again
-    state.ResumeTiming();
+    if (phase == interpolate && !sphere) {
+      state.PauseTiming();
+      fluid->step();  // new populations: the lattice-wide streamed velocity is recomputed
+      state.ResumeTiming();
+    }
   }
+  state.SetLabel(phase == locate ? "locate" : phase == interpolate ? "interpolate" : "spread");
   state.counters["points/s"] =
       benchmark::Counter(double(x.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["threads"] = omp_get_max_threads();
 }
 
 BENCHMARK(BM_FluidPoints)
-    ->ArgName("suspension")
-    ->Arg(0)
-    ->Arg(1)
+    ->ArgNames({"suspension", "phase"})
+    ->ArgsProduct({{0, 1}, {locate, interpolate, spread}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -36,9 +36,12 @@ void BM_FluidStep(benchmark::State& state) {
   state.counters["roofline"] = gbs / roofline_gbs;
 }
 
-// Arguments: nodes per axis, storage bits, walls on z.
+// Arguments: nodes per axis, storage bits, walls on z. 24^3 (2 MB in double)
+// fits in the last-level cache: its rate is the kernel's ceiling without the
+// memory, to tell a compute-bound sweep from a bandwidth-bound one.
 BENCHMARK(BM_FluidStep)
     ->ArgNames({"n", "bits", "zwalls"})
+    ->Args({24, 64, 0})
     ->Args({64, 64, 0})
     ->Args({128, 64, 0})
     ->Args({128, 64, 1})

@@ -19,8 +19,8 @@ const std::vector<std::string> kEffects = {"fluid",     "walls",    "membrane", 
 
 void require_only(const json& obj, const std::vector<TopKey>& keys, const std::string& path,
                   const std::string& prefix) {
-  for (const auto& [k, v] : obj.items()) {
-    (void)v;
+  for (const auto& item : obj.items()) {
+    const std::string& k = item.key();  // not a binding: clang 14 (ci/fuzz) cannot capture one
     if (std::none_of(keys.begin(), keys.end(), [&](const TopKey& t) { return t.key == k; })) {
       std::string known;
       for (const auto& t : keys) known += (known.empty() ? "" : ", ") + t.key;
@@ -129,10 +129,12 @@ Check parse_check(const json& j, std::size_t i, const Case& c, const References&
   if (!k.along.empty() || !k.order.empty()) {
     if (!find_key(c.protocol->parameters, k.along))
       fail(c.path, at + "along", "expected a parameter of protocol " + c.protocol->name);
-    if (k.order != "increasing" && k.order != "decreasing")
-      fail(c.path, at + "order", "expected increasing or decreasing, got \"" + k.order + "\"");
-    if (!k.reference.empty() || k.bounds || k.rel || k.abs || k.n_sigma)
-      fail(c.path, at + "order", "an ordering check takes no reference or tolerance");
+    if (k.order != "increasing" && k.order != "decreasing" && k.order != "constant")
+      fail(c.path, at + "order", "expected increasing, decreasing or constant, got \"" + k.order + "\"");
+    if (!k.reference.empty() || k.bounds || k.n_sigma)
+      fail(c.path, at + "order", "an ordering check takes no reference, bounds or n_sigma");
+    if ((k.order == "constant") != bool(k.rel || k.abs))
+      fail(c.path, at + "order", "constant takes rel or abs (against the first point along `along`); increasing and decreasing take no tolerance");
     return k;
   }
   const bool has_tol = k.rel || k.abs || k.n_sigma;
@@ -194,7 +196,7 @@ const std::vector<TopKey>& check_keys() {
       {"why", "string", "the reason for this tolerance (required)", true},
       {"xfail", "string", "a known miss and its reason: FAIL is reported as XFAIL", false},
       {"along", "string", "ordering check: the parameter the matching points are sorted by", false},
-      {"order", "string", "ordering check: `increasing` or `decreasing` (strictly) along `along`",
+      {"order", "string", "ordering check: `increasing` or `decreasing` (strictly) along `along`, or `constant` (every point within rel/abs of the first)",
        false},
   };
   return keys;

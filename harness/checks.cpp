@@ -66,7 +66,7 @@ CheckResult evaluate_one(const Check& k, const CheckResult& base, const json& po
     r.status = ok ? Status::xpass : Status::xfail;
   return r;
 }
-// Strictly monotone along a parameter over the matching points.
+// Strictly monotone, or constant within a tolerance, along a parameter over the matching points.
 CheckResult evaluate_order(const Check& k, CheckResult r, const std::vector<const json*>& pts) {
   std::vector<std::pair<double, double>> xy;
   for (const json* p : pts) {
@@ -83,8 +83,12 @@ CheckResult evaluate_order(const Check& k, CheckResult r, const std::vector<cons
   std::ostringstream seq;
   for (std::size_t i = 0; i < xy.size(); ++i) {
     seq << (i ? ", " : "") << k.along << " " << xy[i].first << ": " << xy[i].second;
-    if (i > 0) ok = ok && (k.order == "increasing" ? xy[i].second > xy[i - 1].second
-                                                    : xy[i].second < xy[i - 1].second);
+    if (i == 0) continue;
+    if (k.order == "constant")
+      ok = ok && within_tolerance(xy[i].second, xy[0].second, k.rel.value_or(0.0), k.abs.value_or(0.0));
+    else
+      ok = ok && (k.order == "increasing" ? xy[i].second > xy[i - 1].second
+                                          : xy[i].second < xy[i - 1].second);
   }
   r.detail = k.order + " along " + k.along + " (" + seq.str() + ")";
   if (xy.size() < 2) r.detail = "fewer than two points in this tier";

@@ -1,4 +1,5 @@
 // cytosol: cases in, measurements and checks out.
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -21,6 +22,7 @@ int usage() {
                "  cytosol validate CASE.json...\n"
                "  cytosol run CASE.json [--tier quick|full] [--out DIR] [--set key=value]... "
                "[--label NAME] [--quiet]\n"
+               "              [--resume] [--checkpoint-every-s S] [--checkpoint-every-steps N]\n"
                "  cytosol compare RESULTS_DIR [--cases DIR]\n"
                "  cytosol mesh sphere|rbc [--nodes N] [--radius R_um] --out FILE\n"
                "  cytosol schema        (the case format's key tables, for docs/cases.md)\n";
@@ -81,6 +83,20 @@ json parse_value(const std::string& text) {
   }
 }
 
+// A number > 0 for a checkpoint interval option; 0 turns that criterion off.
+double interval_option(const std::string& option, const std::string& text) {
+  double v = -1;
+  try {
+    std::size_t used = 0;
+    v = std::stod(text, &used);
+    if (used != text.size()) v = -1;
+  } catch (const std::exception&) {
+  }
+  if (!(v >= 0) || !std::isfinite(v))
+    throw CaseError(option + ": expected a number >= 0 (0: off), got '" + text + "'");
+  return v;
+}
+
 int run(const std::vector<std::string>& args) {
   RunOptions o;
   std::string path;
@@ -99,6 +115,14 @@ int run(const std::vector<std::string>& args) {
       o.label = next();
     } else if (a == "--quiet") {
       o.progress = false;
+    } else if (a == "--resume") {
+      o.resume = true;
+    } else if (a == "--checkpoint-every-s") {
+      o.checkpoint_every.wall_s = interval_option(a, next());
+    } else if (a == "--checkpoint-every-steps") {
+      const double n = interval_option(a, next());
+      if (n != std::floor(n) || n > 1e15) throw CaseError(a + ": expected a whole number of steps, got " + args[i]);
+      o.checkpoint_every.steps = static_cast<std::int64_t>(n);
     } else if (a == "--set") {
       const std::string kv = next();
       const auto eq = kv.find('=');

@@ -2,11 +2,18 @@
 
 #include <cstdio>
 
+#include "harness/checkpoint.hpp"
+
 namespace cytosol::harness {
 namespace {
 constexpr double kQuietFor_s = 3.0;
 constexpr double kEvery_s = 5.0;
 }  // namespace
+
+PointCheckpoint& Progress::checkpoint() {
+  static PointCheckpoint off;
+  return checkpoint_ ? *checkpoint_ : off;
+}
 
 void Progress::begin(std::int64_t total_steps) {
   total_ = total_steps;

@@ -7,6 +7,8 @@
 
 namespace cytosol::harness {
 
+class PointCheckpoint;
+
 class Progress {
  public:
   explicit Progress(std::string label = {}, bool enabled = true)
@@ -15,11 +17,15 @@ class Progress {
   // Starts timing a stage of `total_steps` (0 when unknown).
   void begin(std::int64_t total_steps);
   void update(std::int64_t step);
+  // The runner's in-point checkpoint (harness/checkpoint.hpp); an inert one when unset.
+  void set_checkpoint(PointCheckpoint* c) { checkpoint_ = c; }
+  PointCheckpoint& checkpoint();
 
  private:
   using Clock = std::chrono::steady_clock;
   std::string label_;
   bool enabled_;
+  PointCheckpoint* checkpoint_ = nullptr;
   std::int64_t total_ = 0;
   Clock::time_point start_{}, last_{};
 };

@@ -45,9 +45,31 @@ void print_checks(const std::string& name, const std::vector<CheckResult>& check
   std::printf("%s: %zu checks\n", name.c_str(), checks.size());
 }
 
-std::string result_path(const std::string& dir, const std::string& name, const std::string& tier,
+// The result is <base>.json; its checkpoints are <base>.checkpoint.json and <base>.point<i>.ckpt.
+std::string result_base(const std::string& dir, const std::string& name, const std::string& tier,
                         const std::string& label) {
-  return dir + "/" + name + "." + tier + (label.empty() ? "" : "." + label) + ".json";
+  return dir + "/" + name + "." + tier + (label.empty() ? "" : "." + label);
+}
+
+// The finished points of an interrupted run, checked against this run's identity and points.
+json finished_points(const std::string& file, const CheckpointIdentity& id, const std::vector<json>& points) {
+  json j;
+  try {
+    std::ifstream in(file);
+    j = json::parse(in);
+  } catch (const json::parse_error&) {
+    throw CheckpointError(file + ": corrupt checkpoint: not JSON");
+  }
+  check_checkpoint_header(j.value("header", json()), "run", id, file);
+  const json done = j.value("points", json());
+  if (!done.is_array() || done.size() > points.size())
+    throw CheckpointError(file + ": corrupt checkpoint: \"points\" is not a list of at most " +
+                          std::to_string(points.size()) + " finished points");
+  for (std::size_t i = 0; i < done.size(); ++i)
+    if (!done[i].is_object() || done[i].value("parameters", json()) != points[i])
+      throw CheckpointError(file + ": corrupt checkpoint: finished point " + std::to_string(i) +
+                            " does not have this run's parameters");
+  return done;
 }
 
 int exit_code(Status s) { return s == Status::pass ? 0 : s == Status::error ? 3 : 1; }
@@ -85,20 +107,56 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
                  {"commit", commit_id()},  {"date", utc_now()},      {"assumed", c.assumed},
                  {"overrides", o.overrides}};
   if (!o.label.empty()) result["label"] = o.label;
+  const std::string base = result_base(o.out_dir, c.name, o.tier, o.label);
+  const std::string run_checkpoint = base + ".checkpoint.json";
+  const CheckpointIdentity run_id{c.name, fnv1a_hex(json(points).dump()), result["commit"].get<std::string>()};
   json done = json::array();
   std::set<std::string> effects;
   double total_wall = 0, total_updates = 0;
   std::int64_t total_steps = 0;
   std::map<std::string, double> total_by_effect;
+  // Totals over the finished points, from what each point's entry records.
+  auto account = [&](const json& point) {
+    const json& cost = point.at("cost");
+    const double wall = cost.at("wall_s").get<double>();
+    for (const auto& e : point.at("effects")) effects.insert(e.get<std::string>());
+    total_wall += wall;
+    total_steps += cost.at("steps").get<std::int64_t>();
+    // MLUPS times wall time: the node updates the point's cost records.
+    if (!cost.at("mlups").is_null()) total_updates += cost.at("mlups").get<double>() * 1e6 * wall;
+    for (const auto& [k, v] : cost.at("by_effect_s").items()) total_by_effect[k] += v.get<double>();
+  };
+  try {
+    if (o.resume && std::filesystem::exists(run_checkpoint)) {
+      done = finished_points(run_checkpoint, run_id, points);
+      for (const auto& point : done) account(point);
+      std::fprintf(stderr, "cytosol: resuming %s: %zu of %zu points already finished\n", c.name.c_str(),
+                   done.size(), points.size());
+    }
+  } catch (const CheckpointError& e) {
+    std::cerr << "cytosol: " << e.what() << "\n";
+    return 2;
+  } catch (const json::exception& e) {
+    std::cerr << "cytosol: " << run_checkpoint << ": corrupt checkpoint: " << e.what() << "\n";
+    return 2;
+  }
   std::string error;
   int code = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  for (std::size_t i = done.size(); i < points.size(); ++i) {
     Progress progress(c.name + " [" + std::to_string(i + 1) + "/" + std::to_string(points.size()) + "]",
                       o.progress);
     const auto t0 = std::chrono::steady_clock::now();
     PointOutcome out;
+    std::optional<PointCheckpoint> checkpoint;
     try {
+      checkpoint.emplace(base + ".point" + std::to_string(i) + ".ckpt",
+                         CheckpointIdentity{c.name, fnv1a_hex(points[i].dump()), result["commit"].get<std::string>()},
+                         o.checkpoint_every, o.resume);
+      progress.set_checkpoint(&*checkpoint);
       out = c.protocol->run(Params(points[i], c.effects), progress);
+    } catch (const CheckpointError& e) {
+      std::cerr << "cytosol: " << e.what() << "\n";
+      return 2;
     } catch (const BadInput& e) {
       std::cerr << "cytosol: " << c.path << ": point " << points[i].dump() << ": " << e.what() << "\n";
       return 2;
@@ -117,16 +175,16 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
       break;
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    effects.insert(out.effects.begin(), out.effects.end());
-    total_wall += wall;
-    total_steps += out.steps;
-    total_updates += out.fluid_node_updates;
-    for (const auto& [k, v] : out.by_effect_s) total_by_effect[k] += v;
     done.push_back({{"parameters", points[i]},
                     {"measured", out.measured},
                     {"series", out.series},
                     {"effects", out.effects},
                     {"cost", cost_json(wall, out.steps, out.fluid_node_updates, out.by_effect_s)}});
+    account(done.back());
+    write_atomically(run_checkpoint, [&](std::ostream& s) {
+      s << json{{"header", checkpoint_header("run", run_id)}, {"points", done}}.dump() << "\n";
+    });
+    checkpoint->discard();
   }
   auto checks = evaluate_checks(c, refs, done);
   if (code)
@@ -144,8 +202,9 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
   result["cost"] = cost_json(total_wall, total_steps, total_updates, total_by_effect);
   result["status"] = to_string(status);
   if (!error.empty()) result["error"] = error;
-  const std::string path = result_path(o.out_dir, c.name, o.tier, o.label);
+  const std::string path = base + ".json";
   write_atomically(path, [&](std::ostream& s) { s << result.dump(1) << "\n"; });
+  if (!code) std::filesystem::remove(run_checkpoint);  // every point is in the result now
   print_checks(c.name, checks);
   std::printf("%s: %s in %.1f s -> %s\n", c.name.c_str(), to_string(status).c_str(), total_wall,
               path.c_str());

@@ -2,6 +2,7 @@
 // `cytosol run`: a case and a tier in, a checked result file out.
 #include <string>
 
+#include "harness/checkpoint.hpp"
 #include "harness/schema.hpp"
 
 namespace cytosol::harness {
@@ -12,6 +13,10 @@ struct RunOptions {
   json overrides = json::object();  // --set key=value
   std::string label;                // names a variant: results/<case>.<tier>.<label>.json
   bool progress = true;
+  // Continue from the checkpoints beside the result (harness/checkpoint.hpp).
+  bool resume = false;
+  // In-point checkpoints, for the protocols that save them; every 10 minutes by default.
+  CheckpointInterval checkpoint_every{.wall_s = 600, .steps = 0};
 };
 
 // Exit status: 0 all checks pass, 1 a check failed, 2 bad input, 3 unstable.

@@ -105,6 +105,15 @@ KeySpec flag(std::string key, bool def, std::string doc) {
   return s;
 }
 
+KeySpec text(std::string key, std::string def, std::string doc) {
+  KeySpec s;
+  s.key = std::move(key);
+  s.kind = Kind::string;
+  s.default_value = std::move(def);
+  s.doc = std::move(doc);
+  return s;
+}
+
 const KeySpec* find_key(const std::vector<KeySpec>& specs, const std::string& key) {
   for (const auto& s : specs)
     if (s.key == key) return &s;

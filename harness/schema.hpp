@@ -44,6 +44,7 @@ KeySpec positive(std::string key, std::string unit, json def, std::string doc, d
 KeySpec integer(std::string key, json def, std::string doc, double min, double max);
 KeySpec choice(std::string key, std::vector<std::string> choices, json def, std::string doc);
 KeySpec flag(std::string key, bool def, std::string doc);
+KeySpec text(std::string key, std::string def, std::string doc);
 
 const KeySpec* find_key(const std::vector<KeySpec>& specs, const std::string& key);
 

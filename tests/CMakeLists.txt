@@ -19,6 +19,15 @@ cytosol_tests(coupling cytosol_coupling cytosol_membrane cytosol_mesh cytosol_un
 cytosol_tests(scene cytosol_scene)
 cytosol_tests(harness cytosol_harness)
 
+# Hard cases and nothing lost (issue 8), label `stability`: the kill-and-resume tests run
+# the cytosol program itself.
+file(GLOB stability_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp)
+add_executable(test_stability ${stability_srcs})
+target_link_libraries(test_stability PRIVATE cytosol_harness GTest::gtest_main)
+target_compile_definitions(test_stability PRIVATE CYTOSOL_EXE="$<TARGET_FILE:cytosol>")
+add_dependencies(test_stability cytosol)
+gtest_discover_tests(test_stability PROPERTIES LABELS stability TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(reproduction)
 
 # The Python report (label `report`): unit tests on synthetic results, and a

@@ -2,14 +2,26 @@
 
 #include <cmath>
 
+#include "harness/checkpoint.hpp"
+
 namespace cytosol::harness {
 
 SteadyState run_to_steady(Scene& scene, const std::function<double()>& probe, std::int64_t every,
                           double rel_tol, std::int64_t min_steps, std::int64_t max_steps,
-                          Progress& progress) {
+                          Progress& progress, const SteadyCheckpoint& checkpoint) {
   SteadyState s;
   progress.begin(max_steps);
-  double previous = probe();
+  PointCheckpoint& cp = progress.checkpoint();
+  double previous = 0;
+  const json resumed = checkpoint.stage.empty() ? json() : cp.resume(scene, checkpoint.stage);
+  if (resumed.is_null()) {
+    previous = probe();
+  } else {
+    s.steps = resumed.at("steps").get<std::int64_t>();
+    previous = resumed.at("previous").get<double>();
+    s.change_rel = resumed.at("change_rel").get<double>();
+    if (checkpoint.load) checkpoint.load(resumed.at("caller"));
+  }
   while (s.steps < max_steps) {
     scene.run(every);
     s.steps += every;
@@ -21,6 +33,10 @@ SteadyState run_to_steady(Scene& scene, const std::function<double()>& probe, st
       s.converged = true;
       break;
     }
+    if (!checkpoint.stage.empty())
+      cp.boundary(scene, checkpoint.stage,
+                  {{"steps", s.steps}, {"previous", previous}, {"change_rel", s.change_rel},
+                   {"caller", checkpoint.save ? checkpoint.save() : json()}});
   }
   return s;
 }

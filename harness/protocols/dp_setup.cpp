@@ -6,7 +6,7 @@ namespace cytosol::harness {
 
 std::vector<KeySpec> dp_parameters(const DpDefaults& d) {
   return {
-      positive("phi", "", d.phi, "DP volume fraction", 0.74),
+      number("phi", "", d.phi, "DP volume fraction; 0: no DPs", 0.0, 0.74),
       positive("r_h_um", "um", d.r_h_um, "DP radius", 10.0),
       number("gamma_dpd", "nN s/m", d.gamma_dpd, "DPD friction, gamma_par = gamma_perp", 0.0, 1e3),
       choice("conservative", {"hat", "soft_sphere", "none"}, "hat",
@@ -14,9 +14,9 @@ std::vector<KeySpec> dp_parameters(const DpDefaults& d) {
       choice("conservative_without_dpd", {"hat", "soft_sphere", "none"}, "soft_sphere",
              "DP-DP repulsion when gamma_dpd = 0 (Figure 5: soft sphere)"),
       positive("dp_mass_fg", "fg", 1.0, "DP mass", 1e6),
-      choice("dp_coupling_rule", {"stokes", "fixed"}, "stokes",
+      choice("dp_coupling_rule", {"stokes", "fixed"}, d.coupling_rule,
              "DP-fluid friction: 6 pi eta r_h, or dp_coupling_fg_us"),
-      positive("dp_coupling_fg_us", "nN s/m", 1.0, "DP-fluid friction when the rule is fixed", 1e6),
+      positive("dp_coupling_fg_us", "nN s/m", d.coupling_fg_us, "DP-fluid friction when the rule is fixed", 1e6),
       integer("seed", 1, "seed of the random seeding", 0, 1e15),
   };
 }

@@ -2,6 +2,7 @@
 // A DP suspension as a scene part, shared by the protocols with DPs (the parallel
 // plates, the drag in a suspension, the cytosol of the RBC): the parameters of
 // Section 4 and Table A3, the point set, the pair forces and the DP-fluid friction.
+#include <string>
 #include <vector>
 
 #include "harness/protocol.hpp"
@@ -15,6 +16,8 @@ struct DpDefaults {
   double phi = 0.5;
   double r_h_um = 0.5;
   double gamma_dpd = 3.0;  // nN s/m
+  std::string coupling_rule = "stokes";
+  double coupling_fg_us = 1.0;
 };
 
 // phi, r_h_um, gamma_dpd, conservative, conservative_without_dpd, dp_mass_fg,

@@ -11,6 +11,7 @@
 #include "harness/protocols/registry.hpp"
 #include "solver/external/layer_force.hpp"
 #include "solver/scene/scene.hpp"
+#include "solver/scene/warnings.hpp"
 
 namespace cytosol::harness {
 namespace {
@@ -30,14 +31,18 @@ PointOutcome run(const Params& p, Progress& progress) {
   auto& fluid = add_fluid(scene, fs);
   scene.add(std::make_unique<LayerForce>(fluid, 2, mid, Vec3(u.force_density_to_lattice(f_density), 0, 0)));
   scene.check_time_step();
+  const double h = 0.5 * H, eta0 = p.num("viscosity_mPas");
+  // The build knows the flow it drives: the analytic mid-plane velocity sigma h / (2 eta).
+  const std::string fast = mach_warning(u.velocity_to_lattice(sigma * h / (2 * eta0)),
+                                        "the analytic mid-plane velocity");
+  if (!fast.empty()) warn("mirrored_couette: " + fast);
 
   auto u_mid = [&] { return fluid.velocity(0, 0, mid).x(); };
   const auto ss = run_to_steady(scene, u_mid, p.integer("check_every"), p.num("steady_tol"),
-                                p.integer("check_every"), p.integer("max_steps"), progress);
+                                p.integer("check_every"), p.integer("max_steps"), progress,
+                                SteadyCheckpoint("steady"));
 
-  const double h = 0.5 * H;
   const double u_mid_um_us = u.velocity_from_lattice(u_mid());
-  const double eta0 = p.num("viscosity_mPas");
   PointOutcome out;
   out.effects = scene.effect_names();
   out.steps = ss.steps;

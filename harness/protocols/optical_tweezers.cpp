@@ -2,14 +2,18 @@
 // opposite forces on the nodes nearest each end of the cell's long axis (x),
 // held until the axial and transversal diameters stop changing (Section 6.1,
 // Table A6); then, optionally, the release: the forces are removed and the
-// ratio of Eq. (7) decays, read as t_c (Section 6.2, Figure 6).
+// ratio of Eq. (7) decays, read as t_c (Section 6.2, Figure 6). With the effects
+// particles and confinement the cell is filled with DPs (its cytosol, Section 6).
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
+#include "harness/checkpoint.hpp"
 #include "harness/measure/relaxation_fit.hpp"
 #include "harness/measure/steady_state.hpp"
 #include "harness/protocols/cell_setup.hpp"
+#include "harness/protocols/cytosol_setup.hpp"
 #include "harness/protocols/fluid_setup.hpp"
 #include "harness/protocols/registry.hpp"
 #include "solver/coupling/friction_coupling.hpp"
@@ -54,13 +58,24 @@ PointOutcome run(const Params& p, Progress& progress) {
   Scene scene;
   set_box(scene, fs);
   auto& fluid = add_fluid(scene, fs);
-  const Cell cell = add_cell(scene, p, rbc_mesh(p), 0.5 * box);
-  const PointSet& nodes = scene.world.points[cell.set];
+  const Mesh mesh = rbc_mesh(p);
+  const Cell cell = add_cell(scene, p, mesh, 0.5 * box);
+  // phi = 0 is the cell without DPs (Figure 6's phi = 0), whatever the case's effects.
+  std::optional<Cytosol> dps;
+  if (p.num("phi") > 0) {
+    if (!(p.has_effect("particles") && p.has_effect("confinement")))
+      throw BadInput("phi > 0 fills the cell with DPs: the case needs the effects particles and confinement");
+    dps = add_cytosol(scene, p, mesh, cell, 0.5 * box);
+  }
+  const PointSet& nodes = scene.world.points[cell.set];  // the point sets are complete now
   const double F = p.num("force_nN"), fraction = p.num("end_fraction");
   auto& loads = scene.add(std::make_unique<PointLoads>());
   loads.add({cell.set, end_nodes(nodes, fraction, +1), Vec3(F, 0, 0)});
   loads.add({cell.set, end_nodes(nodes, fraction, -1), Vec3(-F, 0, 0)});
-  scene.add(std::make_unique<FrictionCoupling>(fluid, fs.units)).couple(cell.set, cell.gamma);
+  const auto loaded_per_end = loads.groups()[0].points.size();
+  auto& coupling = scene.add(std::make_unique<FrictionCoupling>(fluid, fs.units));
+  coupling.couple(cell.set, cell.gamma);
+  if (dps) coupling.couple(dps->set, dps->gamma);
   scene.check_time_step();
 
   std::vector<double> t_us, d_a, d_t;
@@ -71,37 +86,52 @@ PointOutcome run(const Params& p, Progress& progress) {
     d_t.push_back(d.transversal);
     return d.axial;
   };
-  const auto ss = run_to_steady(scene, probe, p.integer("check_every"), p.num("steady_tol"),
-                                p.integer("min_steps"), p.integer("max_steps"), progress);
-  const Diameters stretched = diameters(nodes);
-  PointOutcome out;
-  out.measured["d_a_um"] = stretched.axial;
-  out.measured["d_t_um"] = stretched.transversal;
-  out.measured["stretch_converged"] = ss.converged ? 1.0 : 0.0;
-  out.measured["stretch_change_rel"] = ss.change_rel;
-  out.measured["coupling_gamma_fg_us"] = cell.gamma;
-  out.measured["loaded_nodes_per_end"] = double(loads.groups()[0].points.size());
-  out.series = {{"t_us", t_us}, {"d_a_um", d_a}, {"d_t_um", d_t}};
-  std::int64_t steps = ss.steps;
+  auto series = [&] { return json{{"t_us", t_us}, {"d_a_um", d_a}, {"d_t_um", d_t}}; };
+  auto load_series = [&](const json& j) {
+    j.at("t_us").get_to(t_us), j.at("d_a_um").get_to(d_a), j.at("d_t_um").get_to(d_t);
+  };
+  // The stretch's outcome; a release checkpoint carries it, so a run resumed in the
+  // release does not stretch again.
+  json stretch;
+  PointCheckpoint& cp = progress.checkpoint();
+  if (cp.pending_stage() != "release") {
+    const auto ss = run_to_steady(scene, probe, p.integer("check_every"), p.num("steady_tol"),
+                                  p.integer("min_steps"), p.integer("max_steps"), progress,
+                                  SteadyCheckpoint("stretch", series, load_series));
+    const Diameters d = diameters(nodes);
+    stretch = {{"series", series()},        {"steps", ss.steps},   {"converged", ss.converged},
+               {"change_rel", ss.change_rel}, {"d_a_um", d.axial}, {"d_t_um", d.transversal}};
+    if (dps) stretch["leaks"] = dps->confinement->leaks(scene.world);
+  }
 
+  PointOutcome out;
   const double release_us = p.num("release_us");
+  std::int64_t release_steps = 0;
   if (release_us > 0) {
-    const double lambda_max = stretched.axial / stretched.transversal;
-    if (!(lambda_max > 1.0)) throw BadInput("the release needs a stretched cell (force_nN > 0)");
     loads.clear();
     const auto every = p.integer("release_sample_every");
     const auto n = static_cast<std::int64_t>(std::ceil(release_us / scene.world.dt_us / every));
     std::vector<double> t_s{0.0}, ratio{1.0};
-    const double t0 = scene.world.time_us();
+    double t0 = scene.world.time_us();
+    std::int64_t i = 0;
+    if (const json loop = cp.resume(scene, "release"); !loop.is_null()) {
+      stretch = loop.at("stretch");
+      loop.at("i").get_to(i), loop.at("t0_us").get_to(t0);
+      loop.at("t_s").get_to(t_s), loop.at("ratio").get_to(ratio);
+    }
+    const double lambda_max = stretch.at("d_a_um").get<double>() / stretch.at("d_t_um").get<double>();
+    if (!(lambda_max > 1.0)) throw BadInput("the release needs a stretched cell (force_nN > 0)");
     progress.begin(n * every);
-    for (std::int64_t i = 0; i < n; ++i) {
+    for (; i < n; ++i) {
       scene.run(every);
       const Diameters d = diameters(nodes);
       t_s.push_back((scene.world.time_us() - t0) * 1e-6);
       ratio.push_back(release_ratio(d.axial / d.transversal, lambda_max));
       progress.update((i + 1) * every);
+      cp.boundary(scene, "release",
+                  {{"stretch", stretch}, {"i", i + 1}, {"t0_us", t0}, {"t_s", t_s}, {"ratio", ratio}});
     }
-    steps += n * every;
+    release_steps = n * every;
     const RelaxationTimes tc = fit_relaxation(t_s, ratio, p.num("fit_window_us") * 1e-6);
     out.measured["t_c_s"] = tc.t_c;
     out.measured["t_c_free_s"] = tc.t_c_free;
@@ -111,7 +141,22 @@ PointOutcome run(const Params& p, Progress& progress) {
     out.measured["ratio_end"] = ratio.back();
     out.series["t_s"] = t_s;
     out.series["ratio"] = ratio;
+    if (dps) out.measured["leaks_released"] = double(dps->confinement->leaks(scene.world));
   }
+  out.measured["d_a_um"] = stretch.at("d_a_um");
+  out.measured["d_t_um"] = stretch.at("d_t_um");
+  out.measured["stretch_converged"] = stretch.at("converged").get<bool>() ? 1.0 : 0.0;
+  out.measured["stretch_change_rel"] = stretch.at("change_rel");
+  out.measured["coupling_gamma_fg_us"] = cell.gamma;
+  out.measured["loaded_nodes_per_end"] = double(loaded_per_end);
+  if (dps) {
+    out.measured["n_dps"] = double(scene.world.points[dps->set].size());
+    out.measured["seed_d_min_um"] = dps->seed_d_min_um;
+    out.measured["dp_coupling_gamma_fg_us"] = dps->gamma;
+    out.measured["leaks_stretched"] = stretch.at("leaks");
+  }
+  for (const auto& [name, values] : stretch.at("series").items()) out.series[name] = values;
+  const std::int64_t steps = stretch.at("steps").get<std::int64_t>() + release_steps;
   out.effects = scene.effect_names();
   out.steps = steps;
   out.fluid_node_updates = double(fluid.nodes()) * steps;
@@ -127,8 +172,9 @@ ProtocolSpec optical_tweezers_protocol() {
   s.doc = "Optical tweezers on the RBC (Section 6): equal and opposite forces on the nodes nearest "
           "each end of x until the diameters are steady (Table A6), then optionally the release "
           "and the decay of Eq. (7), read as t_c (Figure 6).";
-  s.parameters = concat(concat(concat(fluid_parameters(), rbc_parameters()),
-                               membrane_parameters(paper_rbc_params(), "RBC")), {
+  s.parameters = concat(concat(concat(concat(fluid_parameters(), rbc_parameters()),
+                                      membrane_parameters(paper_rbc_params(), "RBC")),
+                               cytosol_parameters()), {
       positive("box_x_um", "um", 32.0, "periodic box along the stretch", 1e4),
       positive("box_y_um", "um", 20.0, "periodic box, transversal", 1e4),
       positive("box_z_um", "um", 16.0, "periodic box along the cell's short axis", 1e4),
@@ -143,6 +189,7 @@ ProtocolSpec optical_tweezers_protocol() {
       positive("fit_window_us", "us", 10000.0, "t_c is fitted over [0, fit_window] after the release", 1e9),
   });
   s.required_effects = {"fluid", "membrane", "coupling", "external"};
+  s.optional_effects = {"particles", "confinement"};
   s.measures = {
       {"d_a_um", "um", "axial diameter (extent along x) at equilibrium"},
       {"d_t_um", "um", "transversal diameter (extent along y) at equilibrium"},
@@ -150,6 +197,11 @@ ProtocolSpec optical_tweezers_protocol() {
       {"stretch_change_rel", "", "relative change of d_a over the last probe"},
       {"coupling_gamma_fg_us", "nN s/m", "IB-DC friction per node"},
       {"loaded_nodes_per_end", "", "nodes sharing each end's force"},
+      {"n_dps", "", "DPs in the cell (with particles)"},
+      {"seed_d_min_um", "um", "closest DP pair of the relaxed seeding"},
+      {"dp_coupling_gamma_fg_us", "nN s/m", "DP-fluid friction"},
+      {"leaks_stretched", "", "DPs outside the cell at the end of the stretch"},
+      {"leaks_released", "", "DPs outside the cell at the end of the release"},
       {"t_c_s", "s", "fit of exp(-t / t_c) over the window"},
       {"t_c_free_s", "s", "fit of A exp(-t / t_c) over the window"},
       {"t_c_amplitude", "", "that A"},

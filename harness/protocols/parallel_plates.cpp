@@ -7,6 +7,7 @@
 // (harness/measure/couette.hpp).
 #include <cmath>
 
+#include "harness/measure/block_mean.hpp"
 #include "harness/measure/couette.hpp"
 #include "harness/measure/line_fit.hpp"
 #include "harness/protocols/dp_setup.hpp"
@@ -20,24 +21,6 @@
 
 namespace cytosol::harness {
 namespace {
-
-// Mean and standard error of a time series from the means of `blocks` blocks,
-// so correlated samples do not understate the error.
-std::pair<double, double> block_mean(const std::vector<double>& x, int blocks) {
-  const std::size_t per = x.size() / blocks;
-  if (per == 0) throw BadInput("average_steps / sample_every must give at least 10 samples");
-  std::vector<double> means;
-  for (int b = 0; b < blocks; ++b) {
-    double s = 0;
-    for (std::size_t i = b * per; i < (b + 1) * per; ++i) s += x[i];
-    means.push_back(s / per);
-  }
-  double m = 0, v = 0;
-  for (double b : means) m += b;
-  m /= blocks;
-  for (double b : means) v += (b - m) * (b - m);
-  return {m, std::sqrt(v / (blocks - 1) / blocks)};
-}
 
 PointOutcome run(const Params& p, Progress& progress) {
   const double H = p.num("channel_height_um"), W = p.num("width_um");
@@ -147,14 +130,7 @@ ProtocolSpec parallel_plates_protocol() {
       positive("layer_stress_Pa", "Pa", 0.5, "total force on the forced DPs per wall area", 1e3),
       positive("wall_layer_rh", "r_h", 2.0, "DPs this close to a wall (in r_h) are held fixed", 100),
       positive("forced_layer_rh", "r_h", 2.0, "thickness (in r_h) of the forced middle layer", 100),
-      [] {
-        KeySpec g;
-        g.key = "group";
-        g.kind = Kind::string;
-        g.default_value = "";
-        g.doc = "a label that selects points in checks and figures (e.g. the paper's table); no physics";
-        return g;
-      }(),
+      text("group", "", "a label that selects points in checks and figures (e.g. the paper's table); no physics"),
       integer("warmup_steps", 10000, "steps before averaging", 0, 1e9),
       integer("average_steps", 20000, "steps averaged over", 10, 1e9),
       integer("sample_every", 100, "steps between samples of the profile", 1, 1e9),

@@ -10,7 +10,9 @@ const std::vector<ProtocolSpec>& protocols() {
       phi_overlap_protocol(),
       parallel_plates_protocol(),
       drag_sphere_protocol(),
+      drag_in_suspension_protocol(),
       optical_tweezers_protocol(),
+      conservation_drift_protocol(),
   };
   return all;
 }

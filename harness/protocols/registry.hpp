@@ -7,5 +7,7 @@ ProtocolSpec mirrored_couette_protocol();
 ProtocolSpec phi_overlap_protocol();
 ProtocolSpec parallel_plates_protocol();
 ProtocolSpec drag_sphere_protocol();
+ProtocolSpec drag_in_suspension_protocol();
 ProtocolSpec optical_tweezers_protocol();
+ProtocolSpec conservation_drift_protocol();
 }

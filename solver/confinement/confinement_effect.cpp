@@ -84,7 +84,10 @@ double ConfinementEffect::dt_bound_us(const World& world) const {
   std::vector<std::size_t> per_dp(s.dps.size(), 0), per_node(s.cells.size(), 0);
   NodeGrid grid;
   for (int c = 0; c < cells_; ++c) {
-    const auto [first, count] = dp_range(c, s.dps.size());
+    // Not a structured binding: the lambda below captures `first`, which clang 14 (the fuzz
+    // build) cannot do for a binding.
+    const std::pair<std::size_t, std::size_t> range = dp_range(c, s.dps.size());
+    const std::size_t first = range.first, count = range.second;
     const std::span<const Vec3> nodes = cell_nodes(s.cells, c);
     grid.build(nodes, params_.c_star_um);
     for_each_contact(grid, nodes, world.domain,

@@ -5,6 +5,7 @@
 // weights, so the momentum the points gain the fluid loses, exactly.
 // gamma is the bare friction (nN s/m = fg/us), as in ESPResSo's LB coupling.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "solver/fluid/fluid.hpp"
@@ -22,7 +23,8 @@ class FrictionCoupling final : public Effect {
   std::string_view name() const override { return "coupling"; }
   void add_forces(World& w) override;
   // An explicit friction step relaxes v - u by gamma dt / m per step; it stays
-  // monotone (no overshoot) for gamma dt / m < 1, the bound used here.
+  // monotone (no overshoot) for gamma dt / m < 1, the bound used here, for every
+  // point (m its mass) and every fluid node (fluid_side_bound.hpp).
   double dt_bound_us(const World& w) const override;
 
  private:
@@ -33,7 +35,10 @@ class FrictionCoupling final : public Effect {
   Fluid& fluid_;
   LatticeUnits units_;
   std::vector<Coupled> coupled_;
+  // Point sets of this size or more convert and apply forces on the threads.
+  static constexpr std::int64_t threaded_points = 4096;
   std::vector<Vec3> x_lb_, u_lb_, f_lb_;  // scratch, reused every step
+  PointStencils stencils_;
 };
 
 }  // namespace cytosol

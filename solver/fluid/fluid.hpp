@@ -23,6 +23,7 @@
 #include <string>
 
 #include "solver/core/vec.hpp"
+#include "solver/fluid/point_stencils.hpp"
 
 namespace cytosol {
 
@@ -65,15 +66,23 @@ class Fluid {
   virtual Vec3 velocity(int i, int j, int k) const = 0;
   // Mean u over the plane `index` normal to `axis` (0, 1, 2): a flow profile sample.
   virtual Vec3 mean_velocity(int axis, int index) const = 0;
-  // Trilinear interpolation of the streamed velocity j / rho (see above) over the 8
-  // nodes around each x (lattice coordinates, so node centres at integer + 1/2);
-  // periodic axes wrap, walled axes clamp to the outermost nodes: between a wall
-  // and the first node centre, and beyond the wall, a point sees (and spreads
-  // onto) that first layer only, so no force is lost in a wall. Throws
-  // std::invalid_argument for a non-finite x or spans of unequal size.
-  virtual void interpolate_velocity(std::span<const Vec3> x, std::span<Vec3> u) const = 0;
-  // Spreads each force F (lattice units) onto the same 8 nodes with the same weights.
-  virtual void spread_force(std::span<const Vec3> x, std::span<const Vec3> F) = 0;
+  // The trilinear stencils of the points x (lattice coordinates, so node centres at
+  // integer + 1/2): the 8 nodes around each and their weights. Periodic axes wrap,
+  // walled axes clamp to the outermost nodes: between a wall and the first node
+  // centre, and beyond the wall, a point sees (and spreads onto) that first layer
+  // only, so no force is lost in a wall. Locate once per step, then interpolate
+  // and spread with the same stencils. Throws std::invalid_argument for a
+  // non-finite x.
+  void locate(std::span<const Vec3> x, PointStencils& out) const;
+  // Trilinear interpolation of the streamed velocity j / rho (see above). Throws
+  // std::invalid_argument when u and the stencils differ in size.
+  virtual void interpolate_velocity(const PointStencils& at, std::span<Vec3> u) const = 0;
+  // Spreads each force F (lattice units) onto its stencil's nodes with the same
+  // weights, in an order that does not depend on the thread count.
+  virtual void spread_force(const PointStencils& at, std::span<const Vec3> F) = 0;
+  // The same for points located just for this call.
+  void interpolate_velocity(std::span<const Vec3> x, std::span<Vec3> u) const;
+  void spread_force(std::span<const Vec3> x, std::span<const Vec3> F);
 
   // Conservation diagnostics: sum of rho, and sum of rho u (with the half-force correction).
   virtual double total_mass() const = 0;

@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "solver/fluid/equilibrium.hpp"
-#include "solver/fluid/stencil.hpp"
 
 namespace cytosol {
 namespace {
@@ -113,44 +112,53 @@ void require_same_size(std::size_t a, std::size_t b, const char* what) {
 }  // namespace
 
 template <class T>
-void LbFluid<T>::interpolate_velocity(std::span<const Vec3> x, std::span<Vec3> u) const {
-  require_same_size(x.size(), u.size(), "interpolate_velocity");
+void LbFluid<T>::interpolate_velocity(const PointStencils& at, std::span<Vec3> u) const {
+  require_same_size(at.size(), u.size(), "interpolate_velocity");
   // A node costs ~100 times less in the whole-lattice pass than on its own.
-  const bool many_points = 100 * std::int64_t(x.size()) >= box_.nodes();
+  const bool many_points = 100 * std::int64_t(at.size()) >= box_.nodes();
   const double* field[3] = {nullptr, nullptr, nullptr};
-  if (many_points) {
-    for (const Vec3& at : x) require_finite(at);  // nothing may throw in the threads
+  if (many_points)
     for (int a = 0; a < 3; ++a) field[a] = streamed_velocity_field(a);
-  }
-  const auto& n = box_.n();
+  // In slab order, which walks the lattice in memory order.
 #pragma omp parallel for schedule(static) if (many_points && threaded())
-  for (std::size_t p = 0; p < x.size(); ++p) {
-    const Stencil s = trilinear_stencil(box_, x[p]);
+  for (std::size_t k = 0; k < at.size(); ++k) {
     Vec3 sum = Vec3::Zero();
-    for (int corner = 0; corner < 8; ++corner) {
-      const std::int64_t node = s.node[corner];
-      Vec3 at;
+    at.stencil(k).for_each_corner([&](int x, int y, int z, double weight) {
       if (many_points) {
-        at = {field[0][node], field[1][node], field[2][node]};
+        const std::int64_t node = box_.node(x, y, z);
+        sum += weight * Vec3(field[0][node], field[1][node], field[2][node]);
       } else {
-        const int row = static_cast<int>(node / n[0]);
-        at = streamed_velocity(static_cast<int>(node % n[0]), row % n[1], row / n[1]);
+        sum += weight * streamed_velocity(x, y, z);
       }
-      sum += s.weight[corner] * at;
-    }
-    u[p] = sum;
+    });
+    u[at.point(k)] = sum;
   }
 }
 
 template <class T>
-void LbFluid<T>::spread_force(std::span<const Vec3> x, std::span<const Vec3> F) {
-  require_same_size(x.size(), F.size(), "spread_force");
-  for (std::size_t p = 0; p < x.size(); ++p) {
-    const Stencil s = trilinear_stencil(box_, x[p]);
-    for (int corner = 0; corner < 8; ++corner) {
-      for (int a = 0; a < 3; ++a)
-        arrays_[force_array + a][s.node[corner]] += T(s.weight[corner] * F[p][a]);
-      row_forced_[s.node[corner] / box_.n()[0]] = 1;
+void LbFluid<T>::spread_force(const PointStencils& at, std::span<const Vec3> F) {
+  require_same_size(at.size(), F.size(), "spread_force");
+  constexpr std::size_t prefetch_ahead = 16;
+  // Few points (a sphere's 304 nodes) spread faster than threads fork.
+  const bool threads = threaded() && at.size() >= 4096;
+  const int ny = box_.n()[1];
+  for (int colour = 0; colour < PointStencils::colours; ++colour) {
+#pragma omp parallel for schedule(dynamic) if (threads)
+    for (int slab = 0; slab < at.slabs(); ++slab) {
+      if (at.colour(slab) != colour) continue;
+      const std::size_t end = at.slab_begin(slab + 1);
+      for (std::size_t k = at.slab_begin(slab); k < end; ++k) {
+        // F is in the caller's, often random, order: each point's 24 RMWs leave
+        // too few in flight to hide a miss on it, so fetch it ahead (measured
+        // 3x on a random suspension: bench_fluid BM_FluidPoints).
+        if (k + prefetch_ahead < end) __builtin_prefetch(&F[at.point(k + prefetch_ahead)]);
+        const Vec3& f = F[at.point(k)];
+        at.stencil(k).for_each_corner([&](int x, int y, int z, double weight) {
+          const std::int64_t node = box_.node(x, y, z);
+          for (int a = 0; a < 3; ++a) arrays_[force_array + a][node] += T(weight * f[a]);
+          row_forced_[y + ny * z] = 1;
+        });
+      }
     }
   }
 }

@@ -42,8 +42,10 @@ class LbFluid final : public Fluid {
   double density(int i, int j, int k) const override;
   Vec3 velocity(int i, int j, int k) const override;
   Vec3 mean_velocity(int axis, int index) const override;
-  void interpolate_velocity(std::span<const Vec3> x, std::span<Vec3> u) const override;
-  void spread_force(std::span<const Vec3> x, std::span<const Vec3> F) override;
+  using Fluid::interpolate_velocity;
+  using Fluid::spread_force;
+  void interpolate_velocity(const PointStencils& at, std::span<Vec3> u) const override;
+  void spread_force(const PointStencils& at, std::span<const Vec3> F) override;
 
   double total_mass() const override;
   Vec3 total_momentum() const override;

@@ -8,11 +8,6 @@
 namespace cytosol {
 namespace {
 
-struct AxisStencil {
-  int lo, hi;  // node indices
-  double t;    // weight of hi
-};
-
 AxisStencil axis_stencil(double x, int n, bool periodic) {
   double s = x - 0.5;  // in units where node centres are integers
   if (periodic) s -= n * std::floor(s / n);
@@ -30,6 +25,9 @@ AxisStencil axis_stencil(double x, int n, bool periodic) {
   return {lo, hi, s - floor_s};
 }
 
+// Points at or above this count are located on the threads.
+constexpr std::size_t threaded_points = 4096;
+
 }  // namespace
 
 void require_finite(const Vec3& x) {
@@ -39,23 +37,30 @@ void require_finite(const Vec3& x) {
   throw std::invalid_argument(msg.str());
 }
 
+PointStencil point_stencil(const Box& box, const Vec3& x) {
+  PointStencil s;
+  for (int d = 0; d < 3; ++d) s.axis[d] = axis_stencil(x[d], box.n()[d], box.periodic(d));
+  return s;
+}
+
 Stencil trilinear_stencil(const Box& box, const Vec3& x) {
   require_finite(x);
-  AxisStencil a[3];
-  for (int d = 0; d < 3; ++d) a[d] = axis_stencil(x[d], box.n()[d], box.periodic(d));
   Stencil s;
-  for (int corner = 0; corner < 8; ++corner) {
-    const bool up[3] = {(corner & 1) != 0, (corner & 2) != 0, (corner & 4) != 0};
-    double weight = 1.0;
-    int at[3];
-    for (int d = 0; d < 3; ++d) {
-      at[d] = up[d] ? a[d].hi : a[d].lo;
-      weight *= up[d] ? a[d].t : 1.0 - a[d].t;
-    }
-    s.node[corner] = box.node(at[0], at[1], at[2]);
-    s.weight[corner] = weight;
-  }
+  int corner = 0;
+  point_stencil(box, x).for_each_corner([&](int i, int j, int k, double weight) {
+    s.node[corner] = box.node(i, j, k);
+    s.weight[corner++] = weight;
+  });
   return s;
+}
+
+void locate_points(const Box& box, std::span<const Vec3> x, PointStencils& out) {
+  for (const Vec3& at : x) require_finite(at);  // nothing may throw in the threads
+  auto& stencils = out.by_point();
+  stencils.resize(x.size());
+#pragma omp parallel for schedule(static) if (x.size() >= threaded_points)
+  for (std::size_t p = 0; p < x.size(); ++p) stencils[p] = point_stencil(box, x[p]);
+  out.group_by_slab(box.n()[1], box.n()[2], box.periodic(2));
 }
 
 }  // namespace cytosol

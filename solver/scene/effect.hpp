@@ -1,6 +1,7 @@
 #pragma once
 // One physical effect of a scene (DESIGN.md, "Only the effects a scene calls for").
 // The step loop knows effects only through this interface; each owns its state.
+#include <iosfwd>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -23,6 +24,18 @@ class Effect {
   virtual double dt_bound_us(const World&) const { return std::numeric_limits<double>::infinity(); }
   // Watchdog: empty when healthy, else what ran away and why (named by the scene).
   virtual std::string health(const World&) const { return {}; }
+  // Once health() failed: the likely cause, if the effect can name one beyond the time
+  // step (which the scene names itself).
+  virtual std::string likely_cause(const World&) const { return {}; }
+  // Build-time advice the scene logs but runs with (a lattice Mach number above 0.1).
+  virtual std::string warning(const World&) const { return {}; }
+
+  // Checkpoint of the state this effect owns beyond the world's point sets (the fluid's
+  // populations), not its configuration: a resumed run rebuilds the scene from the case
+  // and then loads this. Stateless effects write nothing; caches (neighbour lists) are
+  // rebuilt. load_state throws std::runtime_error for a stream it did not write.
+  virtual void save_state(std::ostream&) const {}
+  virtual void load_state(std::istream&) {}
 };
 
 }  // namespace cytosol

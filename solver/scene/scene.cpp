@@ -1,7 +1,10 @@
 #include "solver/scene/scene.hpp"
 
+#include "solver/scene/warnings.hpp"
+
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace cytosol {
@@ -14,16 +17,28 @@ double seconds_since(Clock::time_point t0) {
 }
 }  // namespace
 
-void Scene::check_time_step() const {
-  for (const auto& e : effects_) {
-    const double bound = e->dt_bound_us(world);
-    if (world.dt_us > bound) {
-      std::ostringstream msg;
-      msg << e->name() << ": dt_us = " << world.dt_us << " exceeds this effect's stability bound "
-          << bound << " us";
-      throw std::invalid_argument(msg.str());
-    }
+Scene::TimeStepBound Scene::dt_bound() const {
+  TimeStepBound b{std::numeric_limits<double>::infinity(), {}};
+  for (const auto& e : effects_)
+    if (const double bound = e->dt_bound_us(world); bound < b.dt_us) b = {bound, std::string(e->name())};
+  return b;
+}
+
+std::vector<std::string> Scene::check_time_step() const {
+  if (const TimeStepBound b = dt_bound(); world.dt_us >= b.dt_us) {
+    std::ostringstream msg;
+    msg << b.effect << ": dt_us = " << world.dt_us << " is not below this effect's stability bound "
+        << b.dt_us << " us";
+    throw std::invalid_argument(msg.str());
   }
+  std::vector<std::string> warnings;
+  for (const auto& e : effects_) {
+    std::string w = e->warning(world);
+    if (w.empty()) continue;
+    warn(std::string(e->name()) + ": " + w);
+    warnings.push_back(std::move(w));
+  }
+  return warnings;
 }
 
 void Scene::integrate_half_kick() {
@@ -70,6 +85,23 @@ void Scene::step() {
   ++world.step;
 }
 
+// The likely cause an explicit integrator can name: the time step against the effect's
+// bound for the state it ran away to (which may have tightened since the build).
+std::string Scene::time_step_hint(const Effect& e) const {
+  double bound = 0;
+  try {
+    bound = e.dt_bound_us(world);
+  } catch (const std::exception&) {
+    return {};
+  }
+  if (!std::isfinite(bound)) return {};
+  std::ostringstream msg;
+  msg << "; dt_us = " << world.dt_us << " against this effect's stability bound " << bound
+      << " us for the present state";
+  if (world.dt_us >= bound) msg << ": the time step is too large";
+  return msg.str();
+}
+
 void Scene::check_health() const {
   for (const auto& e : effects_) {
     std::string why = e->health(world);
@@ -78,6 +110,8 @@ void Scene::check_health() const {
       const std::string prefix = std::string(e->name()) + ":";
       if (why.rfind(prefix, 0) != 0) msg << prefix << " ";  // effects may name themselves
       msg << why << " at step " << world.step;
+      if (const std::string cause = e->likely_cause(world); !cause.empty()) msg << "; likely cause: " << cause;
+      msg << time_step_hint(*e);
       throw Unstable(msg.str());
     }
   }

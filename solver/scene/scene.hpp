@@ -9,6 +9,7 @@
 //   3. points: v += dt f / 2m
 //   4. every effect advances its own state          (fluid collide-stream with
 //      the forces just spread)
+#include <iosfwd>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -37,13 +38,27 @@ class Scene {
     return ref;
   }
 
-  // Refuses a time step past any effect's stability bound (throws std::invalid_argument).
-  void check_time_step() const;
+  // Refuses a time step at or past any effect's stability bound (the explicit bounds are
+  // strict: at the bound an oscillation no longer decays), throwing std::invalid_argument
+  // with the bound; logs and returns the effects' build-time warnings (Effect::warning).
+  std::vector<std::string> check_time_step() const;
+  // The tightest stability bound over the effects (infinite when none has one) and its effect.
+  struct TimeStepBound {
+    double dt_us;
+    std::string effect;
+  };
+  TimeStepBound dt_bound() const;
   // Advances n steps; checks health every `watch_every` steps and throws Unstable.
   void run(std::int64_t n);
   void step();
   // The watchdog: non-finite or runaway state in any effect or point set.
   void check_health() const;
+
+  // Checkpoint (solver/scene/scene_state.cpp): the step, every point set's x, v, f and
+  // every effect's own state, bit-exact on the same machine. load_state needs a scene
+  // built the same way and throws std::runtime_error naming what does not match.
+  void save_state(std::ostream& out) const;
+  void load_state(std::istream& in);
 
   std::vector<std::string> effect_names() const;
   // Wall time spent in each effect (plus "integrate"), seconds.
@@ -51,6 +66,7 @@ class Scene {
   std::int64_t watch_every = 100;
 
  private:
+  std::string time_step_hint(const Effect& e) const;
   void integrate_half_kick();
   void integrate_drift();
   std::vector<std::unique_ptr<Effect>> effects_;

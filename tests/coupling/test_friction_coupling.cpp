@@ -89,3 +89,22 @@ TEST(FrictionCoupling, RefusesATimeStepPastItsBound) {
   CoupledBox box(4, {false, false, false}, 1, 100.0, 1);  // gamma dt / m = 5
   EXPECT_THROW(box.scene.check_time_step(), std::invalid_argument);
 }
+
+TEST(FrictionCoupling, RefusesADenseSetWhoseFluidNodesOvershoot) {
+  // 15 points per node (DPs of r_h = 0.2 um at phi = 0.5), each within its own bound
+  // (gamma dt / m = 0.23) but loading a node with 15 gamma dt / (rho a^3) = 3.4.
+  CoupledBox dense(4, {false, false, false}, 15 * 64, 4.52, 2);
+  EXPECT_THROW(dense.scene.check_time_step(), std::invalid_argument);
+  const double e0 = dense.point_kinetic_energy();
+  EXPECT_THROW(
+      {
+        dense.scene.run(400);
+        dense.scene.check_health();
+        if (!(dense.point_kinetic_energy() < e0)) throw std::runtime_error("energy grew");
+      },
+      std::exception);
+  CoupledBox weak(4, {false, false, false}, 15 * 64, 0.5, 2);  // 15 gamma dt / (rho a^3) = 0.38
+  EXPECT_NO_THROW(weak.scene.check_time_step());
+  weak.scene.run(400);
+  EXPECT_LT(weak.point_kinetic_energy(), e0);
+}

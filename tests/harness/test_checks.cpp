@@ -89,3 +89,17 @@ TEST(Ordering, RefusesATolerance) {
   d["checks"][0]["order"] = "sideways";
   EXPECT_THROW(parse_case(d, "cases/demo.json", refs()), CaseError);
 }
+
+TEST(Ordering, ConstantHoldsEveryPointWithinItsToleranceOfTheFirst) {
+  json d = ordering_case();
+  d["checks"][0]["order"] = "constant";
+  d["checks"][0]["rel"] = 0.01;
+  const Case c = parse_case(d, "cases/demo.json", refs());
+  // The first point is the one with the smallest dt, whatever the file order.
+  EXPECT_EQ(evaluate_checks(c, refs(), json::array({point(0.2, 2.015), point(0.05, 2.0), point(0.1, 1.99)}))[0].status,
+            Status::pass);
+  EXPECT_EQ(evaluate_checks(c, refs(), json::array({point(0.2, 2.03), point(0.05, 2.0)}))[0].status,
+            Status::fail);
+  d["checks"][0].erase("rel");
+  EXPECT_THROW(parse_case(d, "cases/demo.json", refs()), CaseError);  // constant needs a tolerance
+}

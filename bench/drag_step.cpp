@@ -1,0 +1,66 @@
+// Whole steps of the drag experiments (Section 5.2.2), by effect: the Stokes sweep's sphere
+// in an empty cube of side L (Table 2) and the sphere in a DP suspension (Table 4). Each
+// scene is built as its protocol builds it, from the protocol's defaults; counters give the
+// whole step in ms and each effect's share in ms per step, and MLUPS over the lattice.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <string>
+
+#include "harness/protocols/drag_setup.hpp"
+#include "harness/protocols/registry.hpp"
+
+namespace {
+
+using namespace cytosol;
+using namespace cytosol::harness;
+
+// The protocol's defaults with `box_um` (and `phi`, for the suspension) set.
+Params defaults(const std::string& protocol, double box_um, double phi) {
+  json v = json::object();
+  for (const KeySpec& k : find_protocol(protocol)->parameters) v[k.key] = k.default_value;
+  v["box_um"] = box_um;
+  if (v.contains("phi")) v["phi"] = phi;
+  return Params(v, {});
+}
+
+// Builds the scene, steps it a little, then times scene.step(); the per-effect counters are
+// the differences of Scene::cost_by_effect_s over the timed steps.
+template <class Build>
+void run_steps(benchmark::State& state, Build build) {
+  Scene scene;
+  const DraggedSphere d = build(scene);
+  scene.check_time_step();
+  scene.run(20);  // warm the caches and neighbour lists before timing
+  const auto before = scene.cost_by_effect_s();
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) scene.step();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double steps = double(state.iterations());
+  state.counters["step_ms"] = seconds / steps * 1e3;
+  state.counters["MLUPS"] = double(d.fluid->nodes()) * steps / seconds * 1e-6;
+  for (const auto& [effect, s] : scene.cost_by_effect_s())
+    state.counters[effect + "_ms"] = (s - (before.contains(effect) ? before.at(effect) : 0.0)) / steps * 1e3;
+}
+
+void BM_DragStepEmptyBox(benchmark::State& state) {
+  const Params p = defaults("drag_sphere", double(state.range(0)), 0.0);
+  run_steps(state, [&](Scene& scene) { return add_dragged_sphere(scene, p); });
+}
+
+void BM_DragStepInSuspension(benchmark::State& state) {
+  const Params p = defaults("drag_in_suspension", double(state.range(0)), 0.5);
+  run_steps(state, [&](Scene& scene) {
+    DraggedSphere d = add_dragged_sphere(scene, p);
+    const SphereInSuspension s = add_suspension_around_sphere(scene, d, p);
+    state.counters["DPs"] = double(scene.world.points[s.dp_set].size());
+    return d;
+  });
+}
+
+// Argument: the cube side L in um (1 um grid, the paper's sphere R = 3 um, 304 nodes).
+BENCHMARK(BM_DragStepEmptyBox)->ArgName("L_um")->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+// L = 24: the quick tier's box, phi = 0.5, r_h = 0.5 um (about 13,000 DPs).
+BENCHMARK(BM_DragStepInSuspension)->ArgName("L_um")->Arg(24)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace

@@ -1,0 +1,66 @@
+#include "harness/protocols/cytosol_setup.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "harness/io/seeding_io.hpp"
+#include "harness/protocols/dp_setup.hpp"
+#include "solver/confinement/cell_seeding.hpp"
+#include "solver/particles/measures.hpp"
+
+namespace cytosol::harness {
+namespace {
+
+// The relaxed seeding of the file, when it holds this r_h and phi; else a new one, saved.
+particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, double& d_min_um) {
+  const double r_h = p.num("r_h_um"), phi = p.num("phi");
+  const std::string file = p.str("seeding_file");
+  if (!file.empty() && std::filesystem::exists(file)) {
+    particles::Seeding s = read_seeding(file);
+    if (s.r_h_um != r_h || s.phi != phi)
+      throw BadInput("seeding_file " + file + " holds r_h_um = " + std::to_string(s.r_h_um) +
+                     ", phi = " + std::to_string(s.phi) + "; the case asks for r_h_um = " +
+                     std::to_string(r_h) + ", phi = " + std::to_string(phi));
+    d_min_um = particles::measure_overlap(s.box, s.x, r_h).d_min_um;
+    return s;
+  }
+  auto cs = confinement::seed_in_cell(mesh, phi, confinement::paper_cell_seeding(r_h),
+                                      static_cast<std::uint64_t>(p.integer("seed")));
+  if (cs.leaks > 0)
+    throw BadInput("the seeding left " + std::to_string(cs.leaks) + " DPs outside the cell (phi " +
+                   std::to_string(phi) + " is too dense for this mesh)");
+  d_min_um = particles::measure_overlap(cs.seeding.box, cs.seeding.x, r_h).d_min_um;
+  if (!file.empty()) write_seeding(file, cs.seeding);
+  return cs.seeding;
+}
+
+}  // namespace
+
+std::vector<KeySpec> cytosol_parameters() {
+  // No DPs unless the case asks; when it does, Table 7's first row (phi 0.5, r_h 0.2,
+  // gamma_dpd 2.5) and a DP-fluid friction the fluid's nodes can take at the paper's dt:
+  // 15 DPs per node at phi 0.5 load a node with 15 x 0.5 fg/us (fluid_side_bound.hpp).
+  auto specs = dp_parameters({.phi = 0.0, .r_h_um = 0.2, .gamma_dpd = 2.5,
+                              .coupling_rule = "fixed", .coupling_fg_us = 0.5});
+  specs.push_back(text("seeding_file", "",
+                       "relaxed DP seeding read from here if it exists (same r_h_um and phi), else "
+                       "written; empty: seed every run"));
+  return specs;
+}
+
+Cytosol add_cytosol(Scene& scene, const Params& p, const Mesh& mesh, const Cell& cell,
+                    const Vec3& centre_um) {
+  Cytosol c;
+  const particles::Seeding seeding = cell_seeding(p, mesh, c.seed_d_min_um);
+  c.set = scene.world.points.size();
+  scene.world.points.push_back(make_dp_set(confinement::place_in_cell(seeding, mesh, centre_um), p));
+  auto dp = dp_particles(p);
+  dp.wall.reset();  // the membrane confines them
+  scene.add(std::make_unique<particles::ParticleEffect>(c.set, dp));
+  c.confinement = &scene.add(std::make_unique<confinement::ConfinementEffect>(
+      c.set, cell.set, mesh, 1, confinement::inner_confinement(p.num("r_h_um"))));
+  c.gamma = dp_coupling_gamma(p);
+  return c;
+}
+
+}  // namespace cytosol::harness

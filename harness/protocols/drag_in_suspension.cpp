@@ -1,0 +1,138 @@
+// The falling-sphere viscometer of Section 5.2.2 in a DP suspension (Table 4): the Stokes
+// sweep's dragged sphere (drag_setup.hpp) in a walled cube filled with DPs at phi, kept
+// outside the sphere by the outer F*_soft (Table A4) and off the walls by the mirror-image
+// repulsion. Viscosity from Stokes' law with the boundary-corrected terminal velocity; the
+// correction comes from the same sphere in the same box without DPs, run first at the same
+// grid, L and R (its v / v_inf is the correction at this R / L, exactly).
+#include <algorithm>
+
+#include "harness/measure/block_mean.hpp"
+#include "harness/measure/boundary_correction.hpp"
+#include "harness/measure/pole_shear_rate.hpp"
+#include "harness/protocols/drag_setup.hpp"
+#include "harness/protocols/registry.hpp"
+#include "solver/mesh/measures.hpp"
+
+namespace cytosol::harness {
+namespace {
+
+PointOutcome run(const Params& p, Progress& progress) {
+  const double L = p.num("box_um"), R = p.num("sphere_radius_um"), F = p.num("force_nN");
+  const double eta0 = p.num("viscosity_mPas");
+
+  // The boundary correction at this R / L: the empty box at the same grid, L and R.
+  const EmptyBoxDrag empty = drag_in_empty_box(p, progress);
+  const BoundaryCorrection correction =
+      fit_boundary_correction({R / L}, {empty.v_term_um_us / empty.v_inf_um_us});
+
+  Scene scene;
+  DraggedSphere d = add_dragged_sphere(scene, p);
+  const SphereInSuspension dps = add_suspension_around_sphere(scene, d, p);
+  scene.check_time_step();
+
+  const PointSet& nodes = scene.world.points[d.sphere.set];
+  const std::int64_t warmup = p.integer("warmup_steps"), average = p.integer("average_steps"),
+                     every = p.integer("sample_every");
+  progress.begin(warmup + average);
+  std::size_t leaks = dps.confinement->leaks(scene.world);
+  std::vector<double> t_us, v_mm_s, v, shear;
+  for (std::int64_t s = 0; s < warmup + average; s += every) {
+    scene.run(every);
+    progress.update(s + every);
+    leaks = std::max(leaks, dps.confinement->leaks(scene.world));
+    t_us.push_back(scene.world.time_us());
+    v_mm_s.push_back(mean_velocity_x(nodes) * 1e3);
+    if (s + every <= warmup) continue;
+    v.push_back(mean_velocity_x(nodes));
+    shear.push_back(pole_shear_rate_per_us(*d.fluid, d.fluid_setup.units, node_centroid(nodes.x), R,
+                                           p.num("pole_from_um"), p.num("pole_to_um")));
+  }
+  const int blocks = p.integer("blocks");
+  const auto [v_mean, v_err] = block_mean(v, blocks);
+  const auto [shear_mean, shear_err] = block_mean(shear, blocks);
+  const double v_corr = corrected_velocity(correction, v_mean, R / L);
+  const double eta = stokes_viscosity_mPas(F, R, v_corr);
+  const std::size_t n_dp = scene.world.points[dps.dp_set].size();
+
+  PointOutcome out;
+  out.effects = scene.effect_names();
+  out.steps = warmup + average + empty.steady.steps;
+  out.fluid_node_updates = double(d.fluid->nodes()) * (warmup + average) + empty.fluid_node_updates;
+  out.by_effect_s = scene.cost_by_effect_s();
+  for (const auto& [effect, s] : empty.by_effect_s) out.by_effect_s["empty_box_reference"] += s;
+  out.measured["viscosity_mPas"] = eta;
+  out.measured["viscosity_mPas_stderr"] = eta * v_err / v_mean;
+  out.measured["relative_viscosity"] = eta / eta0;
+  out.measured["viscosity_uncorrected_mPas"] = stokes_viscosity_mPas(F, R, v_mean);
+  out.measured["velocity_mm_s"] = v_mean * 1e3;
+  out.measured["velocity_corrected_mm_s"] = v_corr * 1e3;
+  out.measured["empty_box_velocity_mm_s"] = empty.v_term_um_us * 1e3;
+  out.measured["empty_box_converged"] = empty.steady.converged ? 1.0 : 0.0;
+  out.measured["velocity_ratio"] = velocity_ratio(correction, R / L);
+  out.measured["correction_a"] = correction.a;
+  out.measured["R_over_L"] = R / L;
+  out.measured["shear_rate_s"] = shear_mean * 1e6;
+  out.measured["shear_rate_s_stderr"] = shear_err * 1e6;
+  out.measured["shear_rate_gap_s"] = v_corr / (0.5 * L - R) * 1e6;
+  out.measured["leaks"] = double(leaks);
+  out.measured["n_particles"] = double(n_dp);
+  out.measured["phi_suspension"] = dps.phi;
+  out.measured["relax_iterations"] = dps.relaxed.iterations;
+  out.measured["relax_converged"] = dps.relaxed.converged ? 1.0 : 0.0;
+  out.measured["coupling_gamma_fg_us"] = d.sphere.gamma;
+  out.measured["dp_coupling_gamma_fg_us"] = dps.dp_gamma_fg_us;
+  out.series = {{"t_us", t_us}, {"v_mm_s", v_mm_s}};
+  return out;
+}
+
+}  // namespace
+
+ProtocolSpec drag_in_suspension_protocol() {
+  ProtocolSpec s;
+  s.name = "drag_in_suspension";
+  s.doc = "Falling-sphere viscometer in a DP suspension (Section 5.2.2, Table 4): the dragged "
+          "sphere in a walled cube of DPs kept outside it by the outer F*_soft (Table A4); "
+          "viscosity from Stokes' law with the velocity corrected by the same box without DPs; "
+          "shear rate from the velocity gradient at the poles.";
+  s.parameters = concat(
+      concat(concat(concat(concat(fluid_parameters(), sphere_parameters()),
+                           membrane_parameters(paper_sphere_params(), "sphere")),
+                    drag_parameters()),
+             steady_parameters()),
+      concat(suspension_parameters(),
+             {
+                 integer("warmup_steps", 5000, "steps in the suspension before averaging", 0, 1e9),
+                 integer("average_steps", 10000, "steps averaged over", 1, 1e9),
+                 integer("sample_every", 100, "steps between samples of velocity and shear", 1, 1e9),
+                 integer("blocks", 10, "blocks of the standard errors", 2, 1e6),
+                 number("pole_from_um", "um", 1.0, "shear-rate window beyond the surface: start", 0, 1e3),
+                 positive("pole_to_um", "um", 3.0, "shear-rate window beyond the surface: end", 1e3),
+             }));
+  s.required_effects = {"fluid", "walls", "membrane", "particles", "confinement", "coupling",
+                        "external"};
+  s.measures = {
+      {"viscosity_mPas", "mPa s", "F / (6 pi R v_corrected) (Eq. 5)"},
+      {"relative_viscosity", "", "viscosity over the fluid's"},
+      {"viscosity_uncorrected_mPas", "mPa s", "F / (6 pi R v), the box's walls not corrected for"},
+      {"velocity_mm_s", "mm/s", "sphere velocity along the force, mean over the averaging"},
+      {"velocity_corrected_mm_s", "mm/s", "that velocity over the empty box's v_term / v_inf"},
+      {"empty_box_velocity_mm_s", "mm/s", "terminal velocity in the same box without DPs"},
+      {"empty_box_converged", "", "1 when the empty box met the terminal-velocity criterion"},
+      {"velocity_ratio", "", "the empty box's v_term / v_inf: the boundary correction at R/L"},
+      {"correction_a", "", "a of v/v_inf = 1 - a R/L at this R/L"},
+      {"R_over_L", "", "sphere radius over box side"},
+      {"shear_rate_s", "1/s", "-du_x/ds beyond the four poles (harness/measure/pole_shear_rate.hpp)"},
+      {"shear_rate_gap_s", "1/s", "v_corrected / (L/2 - R): the mean gradient from pole to wall"},
+      {"leaks", "", "most DPs inside the sphere at any sample (outer confinement)"},
+      {"n_particles", "", "DPs in the box"},
+      {"phi_suspension", "", "DP volume over the box volume outside the sphere"},
+      {"relax_iterations", "", "iterations of the seeding's relaxation"},
+      {"relax_converged", "", "1 when the relaxation reached force balance"},
+      {"coupling_gamma_fg_us", "nN s/m", "IB-DC friction per sphere node"},
+      {"dp_coupling_gamma_fg_us", "nN s/m", "DP-fluid friction"},
+  };
+  s.run = run;
+  return s;
+}
+
+}  // namespace cytosol::harness

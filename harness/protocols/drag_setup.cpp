@@ -1,0 +1,138 @@
+#include "harness/protocols/drag_setup.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <numeric>
+
+#include "harness/measure/boundary_correction.hpp"
+#include "harness/protocols/dp_setup.hpp"
+#include "solver/confinement/node_repulsion.hpp"
+#include "solver/external/point_loads.hpp"
+#include "solver/mesh/measures.hpp"
+
+namespace cytosol::harness {
+
+std::vector<KeySpec> drag_parameters() {
+  return {
+      positive("box_um", "um", 50.0, "cube side L (walls on all faces)", 1e4),
+      positive("force_nN", "nN", 0.4, "drag force on the sphere, shared by its nodes", 1e3),
+  };
+}
+
+std::vector<KeySpec> steady_parameters() {
+  return {
+      integer("check_every", 1000, "steps between probes of the sphere velocity", 1, 1e7),
+      positive("steady_tol", "", 1e-4, "relative change per probe that counts as terminal", 1.0),
+      integer("min_steps", 5000, "steps before the steady test may stop the run", 0, 1e9),
+      integer("max_steps", 400000, "the run stops here if not yet terminal", 1, 1e10),
+  };
+}
+
+std::vector<KeySpec> suspension_parameters() {
+  return concat(dp_parameters({.phi = 0.5, .r_h_um = 0.5, .gamma_dpd = 3.0}),
+                {integer("relax_max_iterations", 20000, "cap on the seeding's relaxation", 0, 1e9)});
+}
+
+DraggedSphere add_dragged_sphere(Scene& scene, const Params& p) {
+  const double L = p.num("box_um");
+  DraggedSphere d{.fluid_setup = fluid_setup(p, Vec3::Constant(L), {true, true, true}),
+                  .fluid = nullptr,
+                  .mesh = sphere_mesh(p),
+                  .sphere = {},
+                  .coupling = nullptr};
+  set_box(scene, d.fluid_setup);
+  d.fluid = &add_fluid(scene, d.fluid_setup);
+  d.sphere = add_cell(scene, p, d.mesh, Vec3::Constant(0.5 * L));
+  std::vector<std::size_t> all_nodes(d.mesh.nodes.size());
+  std::iota(all_nodes.begin(), all_nodes.end(), std::size_t{0});
+  scene.add(std::make_unique<PointLoads>())
+      .add({d.sphere.set, all_nodes, Vec3(p.num("force_nN"), 0, 0)});
+  d.coupling = &scene.add(std::make_unique<FrictionCoupling>(*d.fluid, d.fluid_setup.units));
+  d.coupling->couple(d.sphere.set, d.sphere.gamma);
+  return d;
+}
+
+namespace {
+
+double ball_volume_um3(double r_um) { return 4.0 / 3.0 * std::numbers::pi * r_um * r_um * r_um; }
+
+// The seeding of add_suspension_around_sphere (see the header), relaxed in place.
+std::vector<Vec3> seed_around_sphere(const Domain& box, const PointSet& sphere,
+                                     const confinement::ConfinementParams& outer, const Params& p,
+                                     particles::RelaxResult& relaxed) {
+  const double r_h = p.num("r_h_um"), R = p.num("sphere_radius_um"), c_star = outer.c_star_um;
+  const Vec3 centre = node_centroid(sphere.x);
+  const double n_target = double(
+      particles::particle_count(p.num("phi"), box.volume_um3() - ball_volume_um3(R), r_h));
+  const auto drawn = static_cast<std::size_t>(std::llround(
+      n_target * box.volume_um3() / (box.volume_um3() - ball_volume_um3(R + c_star))));
+  std::vector<Vec3> x;
+  for (const Vec3& s : particles::seed_uniform(box, drawn, std::uint64_t(p.integer("seed"))))
+    if ((s - centre).norm() > R + c_star) x.push_back(s);
+
+  confinement::NodeGrid grid;
+  grid.build(sphere.x, c_star);
+  const particles::SoftSphere force = outer.force();
+  particles::RelaxParams relax = particles::paper_relaxation(r_h);
+  relax.max_iterations = p.integer("relax_max_iterations");
+  relax.extra_forces = [&](std::span<const Vec3> xs, std::span<Vec3> f) {
+    confinement::add_node_repulsion(force, grid, sphere.x, box, xs, f, {}, 0.0);
+  };
+  relaxed = particles::relax(box, x, relax);
+  return x;
+}
+
+}  // namespace
+
+SphereInSuspension add_suspension_around_sphere(Scene& scene, DraggedSphere& d, const Params& p) {
+  const double r_h = p.num("r_h_um");
+  const auto outer = confinement::outer_confinement(r_h);
+  SphereInSuspension s;
+  s.dp_set = scene.world.points.size();
+  scene.world.points.push_back(make_dp_set(
+      seed_around_sphere(scene.world.domain, scene.world.points[d.sphere.set], outer, p, s.relaxed),
+      p));
+  scene.add(std::make_unique<particles::ParticleEffect>(s.dp_set, dp_particles(p)));
+  s.confinement = &scene.add(
+      std::make_unique<confinement::ConfinementEffect>(s.dp_set, d.sphere.set, d.mesh, 1, outer));
+  s.dp_gamma_fg_us = dp_coupling_gamma(p);
+  d.coupling->couple(s.dp_set, s.dp_gamma_fg_us);
+  const double R = p.num("sphere_radius_um");
+  s.phi = double(scene.world.points[s.dp_set].size()) * ball_volume_um3(r_h) /
+          (scene.world.domain.volume_um3() - ball_volume_um3(R));
+  return s;
+}
+
+double mean_velocity_x(const PointSet& nodes) {
+  double v = 0;
+  for (const auto& vi : nodes.v) v += vi.x();
+  return v / nodes.size();
+}
+
+EmptyBoxDrag drag_in_empty_box(const Params& p, Progress& progress) {
+  Scene scene;
+  const DraggedSphere d = add_dragged_sphere(scene, p);
+  scene.check_time_step();
+  const PointSet& nodes = scene.world.points[d.sphere.set];
+  EmptyBoxDrag out;
+  auto probe = [&] {
+    const double v = mean_velocity_x(nodes);
+    out.t_us.push_back(scene.world.time_us());
+    out.v_mm_s.push_back(v * 1e3);
+    return v;
+  };
+  const Vec3 x0 = node_centroid(nodes.x);
+  out.steady = run_to_steady(scene, probe, p.integer("check_every"), p.num("steady_tol"),
+                             p.integer("min_steps"), p.integer("max_steps"), progress);
+  out.v_term_um_us = mean_velocity_x(nodes);
+  out.v_inf_um_us =
+      stokes_velocity_um_us(p.num("force_nN"), p.num("viscosity_mPas"), p.num("sphere_radius_um"));
+  out.sphere = d.sphere;
+  out.displacement_um = (node_centroid(nodes.x) - x0).norm();
+  out.effects = scene.effect_names();
+  out.by_effect_s = scene.cost_by_effect_s();
+  out.fluid_node_updates = double(d.fluid->nodes()) * out.steady.steps;
+  return out;
+}
+
+}  // namespace cytosol::harness

@@ -1,0 +1,67 @@
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <vector>
+
+#include "harness/measure/boundary_correction.hpp"
+
+using namespace cytosol::harness;
+
+TEST(StokesLaw, PaperSphereVelocityAndItsInverse) {
+  // Section 5.2.2: 0.4 nN on R = 3 um in 1.2 mPa s gives 5.894 mm/s (5.8946, cut to 4 digits).
+  const double v = stokes_velocity_um_us(0.4, 1.2, 3.0);
+  EXPECT_NEAR(v * 1e3, 5.894, 1e-3);
+  EXPECT_DOUBLE_EQ(stokes_viscosity_mPas(0.4, 3.0, v), 1.2);
+}
+
+TEST(BoundaryCorrection, RecoversBothCoefficientsOfASeries) {
+  const double a = 3.1, b = 12.0;
+  std::vector<double> x = {0.0075, 0.015, 0.03, 0.06, 0.1}, r;
+  for (double xi : x) r.push_back(1.0 - a * xi + b * xi * xi * xi);
+  const auto c = fit_boundary_correction(x, r);
+  EXPECT_EQ(c.points, 5);
+  EXPECT_NEAR(c.a, a, 1e-10);
+  EXPECT_NEAR(c.b, b, 1e-7);
+  EXPECT_NEAR(velocity_ratio(c, 0.04), 1.0 - a * 0.04 + b * 0.04 * 0.04 * 0.04, 1e-12);
+}
+
+TEST(BoundaryCorrection, OnePointFitsTheFirstReflectionAloneAndIsExactThere) {
+  // The paper's Table 2 at L = 50: -22.02 %.
+  const auto c = fit_boundary_correction({0.06}, {1.0 - 0.2202});
+  EXPECT_EQ(c.points, 1);
+  EXPECT_DOUBLE_EQ(c.b, 0.0);
+  EXPECT_NEAR(c.a, 0.2202 / 0.06, 1e-12);
+  EXPECT_NEAR(corrected_velocity(c, 4.59, 0.06), 4.59 / 0.7798, 1e-12);
+  // Repeated points at one R/L are still one distinct x: a alone, from their mean.
+  const auto twice = fit_boundary_correction({0.06, 0.06}, {0.78, 0.76});
+  EXPECT_DOUBLE_EQ(twice.b, 0.0);
+  EXPECT_NEAR(twice.a, 0.23 / 0.06, 1e-12);
+}
+
+TEST(BoundaryCorrection, LeastSquaresOnNoisyPointsBeatsAnyNeighbour) {
+  const std::vector<double> x = {0.0075, 0.015, 0.03, 0.06}, r = {0.9839, 0.9556, 0.8905, 0.7798};
+  const auto c = fit_boundary_correction(x, r);
+  const auto sse = [&](double a, double b) {
+    double s = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double e = r[i] - velocity_ratio({a, b, 0}, x[i]);
+      s += e * e;
+    }
+    return s;
+  };
+  for (double da : {-1e-3, 1e-3}) EXPECT_LT(sse(c.a, c.b), sse(c.a + da, c.b));
+  for (double db : {-1e-1, 1e-1}) EXPECT_LT(sse(c.a, c.b), sse(c.a, c.b + db));
+}
+
+TEST(BoundaryCorrection, BadInputNamesWhatIsWrong) {
+  EXPECT_THROW(fit_boundary_correction({}, {}), std::invalid_argument);
+  EXPECT_THROW(fit_boundary_correction({0.06}, {0.8, 0.9}), std::invalid_argument);
+  try {
+    fit_boundary_correction({0.06, 0.6}, {0.8, 0.1});
+    FAIL() << "R/L = 0.6 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("pair 1"), std::string::npos) << e.what();
+  }
+  const auto c = fit_boundary_correction({0.06}, {0.8});
+  EXPECT_THROW(corrected_velocity(c, 1.0, 0.4), std::invalid_argument);  // 1 - a x < 0 there
+}

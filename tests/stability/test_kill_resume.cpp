@@ -1,0 +1,154 @@
+// Nothing lost: `cytosol run` is killed with SIGKILL mid-way, resumed with --resume, and
+// gives the measured values and series of an uninterrupted run bit for bit (one OpenMP
+// thread: the kernels are deterministic for a fixed thread count). Once inside a point
+// (the scene's checkpoint) and once between the points of a sweep (the run's checkpoint).
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/stability/stability_support.hpp"
+
+extern char** environ;
+
+namespace cytosol::stability {
+namespace {
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+const std::string kCytosol = CYTOSOL_EXE;
+const std::string kCase = std::string(CYTOSOL_SOURCE_DIR) + "/cases/long_run_drift.json";
+
+// Starts `cytosol run <case> --out <out> --quiet <extra>` with stderr to <out>.log.
+pid_t start(const std::string& case_path, const fs::path& out, std::vector<std::string> extra) {
+  fs::create_directories(out);
+  std::vector<std::string> args = {kCytosol, "run", case_path, "--tier", "quick", "--out", out.string(), "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t io;
+  posix_spawn_file_actions_init(&io);
+  const std::string log = out.string() + ".log";
+  posix_spawn_file_actions_addopen(&io, 2, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_addopen(&io, 1, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  setenv("OMP_NUM_THREADS", "1", 1);
+  EXPECT_EQ(posix_spawn(&pid, kCytosol.c_str(), &io, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&io);
+  return pid;
+}
+
+int wait_for(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int run(const std::string& case_path, const fs::path& out, std::vector<std::string> extra = {}) {
+  return wait_for(start(case_path, out, std::move(extra)));
+}
+
+// Kills the run with SIGKILL as soon as `file` appears; false if the run ended first.
+bool kill_when_written(pid_t pid, const fs::path& file) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < give_up) {
+    if (fs::exists(file)) {
+      kill(pid, SIGKILL);
+      return wait_for(pid) == 128 + SIGKILL;
+    }
+    if (waitpid(pid, nullptr, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid, SIGKILL);
+  wait_for(pid);
+  return false;
+}
+
+json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return json::parse(in);
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void expect_same_points(const json& a, const json& b) {
+  ASSERT_EQ(a.at("points").size(), b.at("points").size());
+  for (std::size_t i = 0; i < a["points"].size(); ++i) {
+    // JSON doubles round-trip exactly, so equal dumps are equal bits.
+    EXPECT_EQ(a["points"][i]["measured"].dump(), b["points"][i]["measured"].dump()) << "point " << i;
+    EXPECT_EQ(a["points"][i]["series"].dump(), b["points"][i]["series"].dump()) << "point " << i;
+  }
+  EXPECT_EQ(a["status"], b["status"]);
+}
+
+class KillAndResume : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("cytosol-kill-resume-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  // Runs `case_path` whole, then again killed as soon as `kept` (a checkpoint beside the
+  // result) is written and resumed; expects the same points and `resumed_says` on stderr.
+  void kill_and_resume(const std::string& case_path, const std::string& kept,
+                       const std::vector<std::string>& every, const std::string& resumed_says) {
+    ASSERT_LE(run(case_path, dir_ / "whole"), 1);
+    const pid_t pid = start(case_path, dir_ / "cut", every);
+    ASSERT_TRUE(kill_when_written(pid, dir_ / "cut" / kept)) << "the run ended before writing " << kept;
+    ASSERT_FALSE(fs::exists(dir_ / "cut" / kResult));
+    std::vector<std::string> resume = every;
+    resume.push_back("--resume");
+    ASSERT_LE(run(case_path, dir_ / "cut", resume), 1);
+    const std::string log = read_text(dir_ / "cut.log");
+    EXPECT_NE(log.find(resumed_says), std::string::npos) << log;
+    expect_same_points(read_json(dir_ / "whole" / kResult), read_json(dir_ / "cut" / kResult));
+    EXPECT_FALSE(fs::exists(dir_ / "cut" / kept));
+  }
+  static constexpr const char* kResult = "long_run_drift.quick.json";
+  fs::path dir_;
+};
+
+TEST_F(KillAndResume, InsideAPointGivesTheUninterruptedResultBitForBit) {
+  kill_and_resume(kCase, "long_run_drift.quick.point0.ckpt", {"--checkpoint-every-steps", "2000"},
+                  "resuming from");
+}
+
+TEST_F(KillAndResume, BetweenPointsSkipsTheFinishedOnes) {
+  // The same case as a sweep of three short points, no in-point checkpoints.
+  json c = read_json(kCase);
+  c["tiers"]["quick"] = {{"parameters", {{"steps", 3000}, {"sample_every", 500}}},
+                         {"sweep", {{"launch_velocity_mm_s", {5.0, 10.0, 20.0}}}}};
+  fs::create_directories(dir_);
+  const std::string sweep = (dir_ / "long_run_drift.json").string();
+  std::ofstream(sweep) << c.dump(1);
+  kill_and_resume(sweep, "long_run_drift.quick.checkpoint.json", {"--checkpoint-every-s", "0"},
+                  "points already finished");
+}
+
+TEST_F(KillAndResume, AForeignCheckpointIsRefusedWithExitTwo) {
+  const std::vector<std::string> every = {"--checkpoint-every-steps", "2000"};
+  const pid_t pid = start(kCase, dir_ / "cut", every);
+  ASSERT_TRUE(kill_when_written(pid, dir_ / "cut" / "long_run_drift.quick.point0.ckpt"));
+  std::vector<std::string> other = every;
+  for (const char* a : {"--resume", "--set", "launch_velocity_mm_s=11"}) other.push_back(a);
+  EXPECT_EQ(run(kCase, dir_ / "cut", other), 2);
+  EXPECT_NE(read_text(dir_ / "cut.log").find("parameters_hash"), std::string::npos) << read_text(dir_ / "cut.log");
+}
+
+}  // namespace
+}  // namespace cytosol::stability
