@@ -17,7 +17,7 @@ import render_html
 import render_md
 from results import References, load_results
 
-DEFAULT_REFERENCE = Path(__file__).resolve().parent.parent / "reference" / "paper.json"
+DEFAULT_REFERENCE = Path(__file__).resolve().parent.parent / "reference"
 
 
 def main(argv=None):
@@ -25,7 +25,7 @@ def main(argv=None):
     ap.add_argument("results", type=Path, help="folder of result files (<case>.<tier>[.<label>].json)")
     ap.add_argument("--out", type=Path, required=True, help="folder for index.html, report.md and the figures")
     ap.add_argument("--baseline", type=Path, help="an older folder of result files to look for regressions against")
-    ap.add_argument("--reference", type=Path, default=DEFAULT_REFERENCE, help="the paper's numbers")
+    ap.add_argument("--reference", type=Path, default=DEFAULT_REFERENCE, help="the reference directory (or one file): the paper's numbers and the literature's")
     args = ap.parse_args(argv)
     for d in (args.results, args.baseline):
         if d is not None and not d.is_dir():

@@ -147,13 +147,17 @@ def varying(result):
 
 
 class References:
-    """reference/paper.json: {name: {value | bounds, unit, where: {table, row, column}, note?}}."""
+    """reference/*.json: {name: {value | bounds, unit, where: {table, row, column}, note?}}.
+
+    path: one file, or a directory whose every .json is read, as the runner reads them."""
 
     def __init__(self, path=None):
         self.entries = {}
-        if path and Path(path).exists():
-            with open(path) as f:
-                self.entries = json.load(f).get("entries", {})
+        path = Path(path) if path else None
+        files = sorted(path.glob("*.json")) if path and path.is_dir() else [path] if path and path.exists() else []
+        for file in files:
+            with open(file) as f:
+                self.entries.update(json.load(f).get("entries", {}))
 
     def value(self, name, default=math.nan):
         return self.entries.get(name, {}).get("value", default)

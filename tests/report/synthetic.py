@@ -206,8 +206,17 @@ def rbc_release(tier="full"):
     return result("rbc_release", tier, points, checks, source="Section 6.2, Figure 6")
 
 
+def rbc_release_membrane_viscosity(tier="full"):
+    points = [point({"k_visc": k, "force_nN": 0.192}, {"t_c_s": 0.0019 + 1.1e-4 * k, "t_c_free_s": 0.0015 + 1e-4 * k},
+                    effects=("fluid", "membrane", "coupling"), wall_s=100.0)
+              for k in (0.0, 8.0, 100.0, 1000.0)]
+    checks = [check("t_c_s", 0.112, bounds=[0.1, 0.13], at={"k_visc": 1000.0}, unit="s")]
+    return result("rbc_release_membrane_viscosity", tier, points, checks, source="Section 7.1")
+
+
 CASES = {f.__name__: f for f in (empty_channel_viscosity, stokes_drag_box_sweep, phi_overlap, parallel_plates,
-                                 conservative_only_viscosity, drag_in_suspension, rbc_stretching, rbc_release)}
+                                 conservative_only_viscosity, drag_in_suspension, rbc_stretching, rbc_release,
+                                 rbc_release_membrane_viscosity)}
 
 
 def file_name(r):
