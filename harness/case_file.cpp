@@ -290,7 +290,7 @@ Case load_case(const std::string& path, const References& refs) {
   json doc;
   try {
     doc = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw CaseError(path + ": not valid JSON: " + e.what());
   }
   return parse_case(doc, path, refs);

@@ -57,7 +57,7 @@ PointCheckpoint::PointCheckpoint(std::string path, CheckpointIdentity id, Checkp
   json header;
   try {
     header = json::parse(line);
-  } catch (const json::parse_error&) {
+  } catch (const json::exception&) {
     throw CheckpointError(path_ + ": not a cytosol checkpoint (its first line is not a JSON header)");
   }
   check_checkpoint_header(header, "point", id_, path_);

@@ -78,7 +78,7 @@ int validate(const std::vector<std::string>& paths) {
 json parse_value(const std::string& text) {
   try {
     return json::parse(text);
-  } catch (const json::parse_error&) {
+  } catch (const json::exception&) {
     return text;
   }
 }

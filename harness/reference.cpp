@@ -14,7 +14,7 @@ References::References(const std::string& dir) {
     json doc;
     try {
       doc = json::parse(in);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
       throw CaseError(file.path().string() + ": not valid JSON: " + e.what());
     }
     if (!doc.contains("entries") || !doc["entries"].is_object())

@@ -57,7 +57,7 @@ json finished_points(const std::string& file, const CheckpointIdentity& id, cons
   try {
     std::ifstream in(file);
     j = json::parse(in);
-  } catch (const json::parse_error&) {
+  } catch (const json::exception&) {
     throw CheckpointError(file + ": corrupt checkpoint: not JSON");
   }
   check_checkpoint_header(j.value("header", json()), "run", id, file);

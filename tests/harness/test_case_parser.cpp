@@ -190,3 +190,17 @@ TEST(CaseParser, EveryCatalogueCaseIsValid) {
   }
   EXPECT_GT(n, 0);
 }
+
+TEST(CaseParser, RefusesANumberTooLargeForADoubleAsInvalidJson) {
+  // Found by ci/fuzz: the JSON reader's overflow is an out_of_range, not a parse_error.
+  const std::string path = ::testing::TempDir() + "/overflow.json";
+  std::ofstream(path) << R"({"case": "overflow", "title": 2E2222})";
+  try {
+    load_case(path, refs());
+    FAIL() << "accepted a number past the double range";
+  } catch (const CaseError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find("not valid JSON"), std::string::npos) << msg;
+  }
+}
