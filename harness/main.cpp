@@ -21,8 +21,9 @@ int usage() {
                "  cytosol list [CASES_DIR]\n"
                "  cytosol validate CASE.json...\n"
                "  cytosol run CASE.json [--tier quick|full] [--out DIR] [--set key=value]... "
-               "[--label NAME] [--quiet]\n"
-               "              [--resume] [--checkpoint-every-s S] [--checkpoint-every-steps N]\n"
+               "[--label NAME]\n"
+               "              [--skip-if-unknown] [--quiet] [--resume]\n"
+               "              [--checkpoint-every-s S] [--checkpoint-every-steps N]\n"
                "  cytosol compare RESULTS_DIR [--cases DIR]\n"
                "  cytosol mesh sphere|rbc [--nodes N] [--radius R_um] --out FILE\n"
                "  cytosol schema        (the case format's key tables, for docs/cases.md)\n";
@@ -113,6 +114,8 @@ int run(const std::vector<std::string>& args) {
       o.out_dir = next();
     } else if (a == "--label") {
       o.label = next();
+    } else if (a == "--skip-if-unknown") {
+      o.skip_if_unknown = true;
     } else if (a == "--quiet") {
       o.progress = false;
     } else if (a == "--resume") {

@@ -56,6 +56,9 @@ struct ProtocolSpec {
   std::vector<std::string> optional_effects;
   std::vector<MeasureSpec> measures;
   std::function<PointOutcome(const Params&, Progress&)> run;
+  // Optional: what the finished points say together (a fit across a sweep), stored as the
+  // result's `summary`. Given the result's `points` entries (parameters, measured, ...).
+  std::function<json(const json& points)> summarize;
 };
 
 const std::vector<ProtocolSpec>& protocols();

@@ -96,6 +96,15 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
   try {
     loaded.emplace(reference_dir);
     c = load_case(case_path, *loaded);
+    if (o.skip_if_unknown) {
+      std::string unknown;
+      for (const auto& [k, v] : o.overrides.items())
+        if (!find_key(c.protocol->parameters, k)) unknown += (unknown.empty() ? "" : ", ") + k;
+      if (!unknown.empty()) {
+        std::cout << c.name << ": not run: protocol " << c.protocol->name << " has no " << unknown << "\n";
+        return 0;
+      }
+    }
     points = resolve_points(c, o.tier, o.overrides);
   } catch (const CaseError& e) {
     std::cerr << "cytosol: " << e.what() << "\n";
@@ -200,6 +209,7 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
   result["points"] = done;
   result["checks"] = jc;
   result["cost"] = cost_json(total_wall, total_steps, total_updates, total_by_effect);
+  if (c.protocol->summarize && !done.empty()) result["summary"] = c.protocol->summarize(done);
   result["status"] = to_string(status);
   if (!error.empty()) result["error"] = error;
   const std::string path = base + ".json";

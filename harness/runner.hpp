@@ -12,6 +12,9 @@ struct RunOptions {
   std::string out_dir = "results";
   json overrides = json::object();  // --set key=value
   std::string label;                // names a variant: results/<case>.<tier>.<label>.json
+  // A case whose protocol lacks a key of `overrides` is not run (status 0) instead of refused:
+  // a model change applied to the whole catalogue runs only where the changed effect exists.
+  bool skip_if_unknown = false;
   bool progress = true;
   // Continue from the checkpoints beside the result (harness/checkpoint.hpp).
   bool resume = false;

@@ -167,10 +167,42 @@ def variants(results):
     return [(bases[(r.case, r.tier)], r) for r in results if r.label and (r.case, r.tier) in bases]
 
 
+def catalogue_rows(results):
+    """{label: [(base, variant or None, keys the base's points lack)]} over every unlabelled result.
+
+    A model change run over the whole catalogue (ci/model-change) leaves no variant where the case's
+    protocol has none of the changed keys; those bases come back with the missing keys named."""
+    keys = {}
+    for r in results:
+        if r.label:
+            keys.setdefault(r.label, set()).update(r.data.get("overrides", {}))
+    by_key = {r.key: r for r in results}
+    out = {}
+    for label, changed in keys.items():
+        rows = []
+        for base in (r for r in results if not r.label):
+            known = set().union(*(p.get("parameters", {}) for p in base.points)) if base.points else set()
+            rows.append((base, by_key.get((base.case, base.tier, label)), sorted(changed - known)))
+        out[label] = rows
+    return out
+
+
+def _overridden(base, variant):
+    return {*base.data.get("overrides", {}), *variant.data.get("overrides", {})}
+
+
 def variant_moves(base, variant):
     """The Moves from base to variant, pairing points whose parameters differ only in the overrides."""
-    ignore = {*base.data.get("overrides", {}), *variant.data.get("overrides", {})}
-    return moves(base, variant, MODEL_CHANGE_FRACTION, ignore)
+    return moves(base, variant, MODEL_CHANGE_FRACTION, _overridden(base, variant))
+
+
+def variant_flips(base, variant):
+    """The names of the checks whose status the variant changed.
+
+    An override changes no point count, so checks.cpp writes the variant's checks in the base's order;
+    they are paired by position (an override may move a check's point out of its `at`)."""
+    return [b.get("name", "") for b, v in zip(base.checks, variant.checks)
+            if b.get("name") == v.get("name") and b.get("status") != v.get("status")]
 
 
 def worst_by_measure(all_moves):

@@ -81,6 +81,11 @@ def model_changes(results):
     out.append(Para(f"Each measure of a variant against its base, at the point where it moved most; flagged when it "
                     f"moved by more than {compare.MODEL_CHANGE_FRACTION:g} of the check tolerance "
                     f"({compare.UNCHECKED_REL:g} relative when unchecked).", "note"))
+    for label, rows in compare.catalogue_rows(results).items():
+        out += [Heading(f"{label} across the catalogue", 3),
+                Table(["result", label, "measures moved", "checks flipped", "status"],
+                      [_catalogue_row(base, variant, missing) for base, variant, missing in rows],
+                      id=f"catalogue-{label}")]
     for base, variant in pairs:
         rows = [[m.measure, settings(m.at), number(m.old), number(m.new), difference(m.new, m.old),
                  f"{m.limit:.3g}", f"{n} of {total}", "moved" if n else ""]
@@ -90,6 +95,18 @@ def model_changes(results):
                 Table(["measure", "at", "base", variant.label, "difference", "threshold", "points moved", ""], rows,
                       id=f"variant-{variant.name}")]
     return out
+
+
+def _catalogue_row(base, variant, missing):
+    if variant is None:
+        why = f"not run: no {', '.join(missing)} in its protocol" if missing else "no variant result"
+        return [base.name, why, "–", "–", base.status]
+    moved = compare.variant_moves(base, variant)
+    flipped = compare.variant_flips(base, variant)
+    measures = {m.measure for m in moved}
+    return [base.name, variant.name, f"{len({m.measure for m in moved if m.flagged})} of {len(measures)}",
+            ", ".join(dict.fromkeys(flipped)) or "none",
+            base.status if base.status == variant.status else f"{base.status} → {variant.status}"]
 
 
 def _paper(c):

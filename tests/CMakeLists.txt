@@ -36,5 +36,8 @@ add_test(NAME report.unit COMMAND /usr/bin/python3 -m unittest test_report test_
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/report)
 add_test(NAME report.browser COMMAND /usr/bin/python3 -m unittest test_browser
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/report)
-set_tests_properties(report.unit report.browser PROPERTIES LABELS report TIMEOUT 300)
+add_test(NAME report.model_change_cli COMMAND /usr/bin/python3 -m unittest test_model_change_cli
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/report)
+set_tests_properties(report.model_change_cli PROPERTIES ENVIRONMENT CYTOSOL=$<TARGET_FILE:cytosol>)
+set_tests_properties(report.unit report.browser report.model_change_cli PROPERTIES LABELS report TIMEOUT 300)
 set_tests_properties(report.browser PROPERTIES SKIP_REGULAR_EXPRESSION "skipped=")

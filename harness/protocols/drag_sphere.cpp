@@ -1,6 +1,8 @@
 // The falling-sphere viscometer of Section 5.2.2 (Table 2, Figure 4): a
 // membrane sphere dragged by a constant force through a fluid at rest in a
 // closed cube with no-slip walls; terminal velocity against Stokes' v_inf.
+#include <algorithm>
+
 #include "harness/measure/boundary_correction.hpp"
 #include "harness/protocols/drag_setup.hpp"
 #include "harness/protocols/registry.hpp"
@@ -22,7 +24,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["boundary_effect_pct"] = 100.0 * (ratio - 1.0);
   out.measured["R_over_L"] = R / L;
   out.measured["velocity_ratio"] = ratio;
-  // This point's own fit of the series (a alone); the report fits a and b over the sweep.
+  // This point's own fit of the series (a alone); the result's summary fits a and b over the sweep.
   out.measured["correction_a"] = fit_boundary_correction({R / L}, {ratio}).a;
   out.measured["coupling_gamma_fg_us"] = d.sphere.gamma;
   out.measured["mean_edge_um"] = d.sphere.mean_edge_um;
@@ -32,6 +34,22 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["steady_change_rel"] = d.steady.change_rel;
   out.series = {{"t_us", d.t_us}, {"v_mm_s", d.v_mm_s}};
   return out;
+}
+
+// Figure 4's correction, fitted once over every point of the sweep (all radii: the paper
+// says the effect depends on R / L alone), for the report and for users correcting their
+// own drag measurements.
+json summarize(const json& points) {
+  std::vector<double> x, ratio;
+  for (const auto& p : points) {
+    x.push_back(p.at("measured").at("R_over_L").get<double>());
+    ratio.push_back(p.at("measured").at("velocity_ratio").get<double>());
+  }
+  const BoundaryCorrection c = fit_boundary_correction(x, ratio);
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  return {{"boundary_correction",
+           {{"form", "v / v_inf = 1 - a R/L + b (R/L)^3"}, {"a", c.a}, {"b", c.b}, {"points", c.points},
+            {"R_over_L_min", *lo}, {"R_over_L_max", *hi}}}};
 }
 
 }  // namespace
@@ -61,6 +79,7 @@ ProtocolSpec drag_sphere_protocol() {
       {"steady_change_rel", "", "relative change of v over the last probe interval"},
   };
   s.run = run;
+  s.summarize = summarize;
   return s;
 }
 

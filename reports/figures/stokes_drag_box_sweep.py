@@ -8,22 +8,10 @@ from names import axis_label, number
 from plotting import each_series, groups, points_with
 
 
-def fit_correction(x, ratio):
-    """(a, b) of v/v_inf = 1 - a x + b x^3 by least squares, a alone (b = 0) from one distinct x.
-
-    The same fit as harness/measure/boundary_correction.cpp, which the protocols use; here it draws the
-    curve through every point of the result."""
-    x, y = np.asarray(x, float), 1.0 - np.asarray(ratio, float)
-    if len(set(x)) == 1:
-        return float(x @ y / (x @ x)), 0.0
-    (a, minus_b), *_ = np.linalg.lstsq(np.column_stack([x, x ** 3]), y, rcond=None)
-    return float(a), float(-minus_b)
-
-
 @figure("stokes_drag_box_sweep",
         caption="Figure 4: boundary effect (v_term - v_inf) / v_inf against R/L, one marker set per sphere radius R, "
-                "with the paper's Table 2 (R = 3 µm); line: v/v_inf = 1 - a R/L + b (R/L)^3 fitted to every point "
-                "(a alone from a single R/L), the correction the drag-in-suspension case applies at its own R/L.")
+                "with the paper's Table 2 (R = 3 µm); line: the result's summary, v/v_inf = 1 - a R/L + b (R/L)^3 fitted "
+                "by cytosol to every point (a alone from a single R/L).")
 def boundary_effect(result, refs, fig):
     f = points_with(result, "sphere_radius_um", "box_um", "boundary_effect_pct")
     f["R_over_L"] = f["sphere_radius_um"] / f["box_um"]
@@ -31,10 +19,12 @@ def boundary_effect(result, refs, fig):
     for label, g in groups(f, ["sphere_radius_um"]):
         g = g.sort_values("R_over_L")
         ax.plot(g["R_over_L"], g["boundary_effect_pct"], "o", label=label)
-    a, b = fit_correction(f["R_over_L"], 1.0 + f["boundary_effect_pct"] / 100.0)
-    xs = np.linspace(0.0, 1.15 * max(f["R_over_L"].max(), 0.06), 100)
-    ax.plot(xs, 100.0 * (-a * xs + b * xs ** 3), "-", color="grey",
-            label=f"fit: a = {number(a)}, b = {number(b)}")
+    fit = result.data.get("summary", {}).get("boundary_correction")
+    if fit:
+        a, b = fit["a"], fit["b"]
+        xs = np.linspace(0.0, 1.15 * max(f["R_over_L"].max(), 0.06), 100)
+        ax.plot(xs, 100.0 * (-a * xs + b * xs ** 3), "-", color="grey",
+                label=f"fit: a = {number(a)}, b = {number(b)}")
     table2 = dict(refs.find(r"table2\.R_over_L\.L(\d+)"))
     effect = dict(refs.find(r"table2\.boundary_effect_pct\.L(\d+)"))
     xs = [table2[k] for k in effect if k in table2]

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "harness/measure/boundary_correction.hpp"
+#include "harness/protocols/registry.hpp"
 
 using namespace cytosol::harness;
 
@@ -64,4 +65,22 @@ TEST(BoundaryCorrection, BadInputNamesWhatIsWrong) {
   }
   const auto c = fit_boundary_correction({0.06}, {0.8});
   EXPECT_THROW(corrected_velocity(c, 1.0, 0.4), std::invalid_argument);  // 1 - a x < 0 there
+}
+
+TEST(BoundaryCorrection, TheDragSweepSummaryFitsEveryPointOfTheResult) {
+  // What the runner hands drag_sphere's summarize: the result's points, radii mixed.
+  const double a = 2.9, b = 8.0;
+  cytosol::harness::json points = cytosol::harness::json::array();
+  for (double x : {0.0075, 0.015, 0.02, 0.06}) {
+    const double r = 1.0 - a * x + b * x * x * x;
+    points.push_back({{"parameters", {{"box_um", 3.0 / x}}}, {"measured", {{"R_over_L", x}, {"velocity_ratio", r}}}});
+  }
+  const auto* drag = find_protocol("drag_sphere");
+  ASSERT_NE(drag, nullptr);
+  ASSERT_TRUE(drag->summarize);
+  const auto fit = drag->summarize(points).at("boundary_correction");
+  EXPECT_EQ(fit.at("points").get<int>(), 4);
+  EXPECT_NEAR(fit.at("a").get<double>(), a, 1e-9);
+  EXPECT_NEAR(fit.at("b").get<double>(), b, 1e-6);
+  EXPECT_DOUBLE_EQ(fit.at("R_over_L_min").get<double>(), 0.0075);
 }

@@ -129,7 +129,11 @@ def stokes_drag_box_sweep(tier="full"):
                 checks.append(check("terminal_velocity_mm_s", v_term, ref(f"table2.v_term_mm_s.L{box}"), rel=0.03,
                                     at={"box_um": box, "sphere_radius_um": 3.0}, unit="mm/s",
                                     reference_name=f"table2.v_term_mm_s.L{box}"))
-    return result("stokes_drag_box_sweep", tier, points, checks, source="Table 2, Figure 4, Section 5.2.2")
+    r = result("stokes_drag_box_sweep", tier, points, checks, source="Table 2, Figure 4, Section 5.2.2")
+    # the made-up effect above is -2.88 R/L: what drag_sphere's summarize fits to it
+    r["summary"] = {"boundary_correction": {"form": "v / v_inf = 1 - a R/L + b (R/L)^3", "a": 2.88, "b": 0.0,
+                                            "points": len(points)}}
+    return r
 
 
 def phi_overlap(tier="full"):

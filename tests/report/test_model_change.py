@@ -30,6 +30,27 @@ class ModelChangeTest(unittest.TestCase):
         self.assertIn("f32: empty_channel_viscosity.quick.f32 against empty_channel_viscosity.quick", md)
         self.assertIn("Overrides: precision = f32.", md)
 
+    def test_catalogue_view_names_what_moved_and_what_the_change_does_not_reach(self):
+        base = synthetic.empty_channel_viscosity("quick")
+        variant = synthetic.empty_channel_viscosity("quick")
+        variant.update(label="f32", overrides={"precision": "f32"})
+        variant["points"][0]["parameters"]["precision"] = "f32"
+        variant["points"][0]["measured"]["viscosity_mPas"] += 0.5  # far past the check: it fails
+        variant["checks"][0].update(measured=variant["points"][0]["measured"]["viscosity_mPas"], status="FAIL")
+        variant["status"] = "FAIL"
+        untouched = synthetic.phi_overlap("quick")
+        with tempfile.TemporaryDirectory() as tmp:
+            results = synthetic.write(Path(tmp) / "results", [base, variant, untouched])
+            support.run_report(results, Path(tmp) / "out")
+            rows = support.read_html((Path(tmp) / "out" / "index.html").read_text())[0]["catalogue-f32"]
+        by_result = {r[0]: dict(zip(rows[0], r)) for r in rows[1:]}
+        channel = by_result["empty_channel_viscosity.quick"]
+        self.assertEqual(channel["f32"], "empty_channel_viscosity.quick.f32")
+        self.assertTrue(channel["measures moved"].startswith("1 of "), channel)
+        self.assertIn(variant["checks"][0]["name"], channel["checks flipped"])
+        self.assertEqual(channel["status"], "PASS → FAIL")
+        self.assertEqual(by_result["phi_overlap.quick"]["f32"], "not run: no precision in its protocol")
+
     def test_no_variants_says_so(self):
         with tempfile.TemporaryDirectory() as tmp:
             results = synthetic.write(Path(tmp) / "results", [synthetic.empty_channel_viscosity("quick")])
