@@ -13,6 +13,7 @@ cytosol_bench(membrane cytosol_membrane cytosol_mesh)
 cytosol_bench(particles cytosol_particles)
 cytosol_bench(coupling cytosol_coupling cytosol_membrane cytosol_mesh)
 cytosol_bench(drag cytosol_harness)
+cytosol_bench(rbc cytosol_harness)
 cytosol_bench(scene cytosol_solver)
 
 add_subdirectory(peers)

@@ -4,9 +4,9 @@
 // whole step in ms and each effect's share in ms per step, and MLUPS over the lattice.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <string>
 
+#include "bench/scene_timing.hpp"
 #include "harness/protocols/drag_setup.hpp"
 #include "harness/protocols/registry.hpp"
 
@@ -24,37 +24,20 @@ Params defaults(const std::string& protocol, double box_um, double phi) {
   return Params(v, {});
 }
 
-// Builds the scene, steps it a little, then times scene.step(); the per-effect counters are
-// the differences of Scene::cost_by_effect_s over the timed steps.
-template <class Build>
-void run_steps(benchmark::State& state, Build build) {
-  Scene scene;
-  const DraggedSphere d = build(scene);
-  scene.check_time_step();
-  scene.run(20);  // warm the caches and neighbour lists before timing
-  const auto before = scene.cost_by_effect_s();
-  const auto start = std::chrono::steady_clock::now();
-  for (auto _ : state) scene.step();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double steps = double(state.iterations());
-  state.counters["step_ms"] = seconds / steps * 1e3;
-  state.counters["MLUPS"] = double(d.fluid->nodes()) * steps / seconds * 1e-6;
-  for (const auto& [effect, s] : scene.cost_by_effect_s())
-    state.counters[effect + "_ms"] = (s - (before.contains(effect) ? before.at(effect) : 0.0)) / steps * 1e3;
-}
-
 void BM_DragStepEmptyBox(benchmark::State& state) {
   const Params p = defaults("drag_sphere", double(state.range(0)), 0.0);
-  run_steps(state, [&](Scene& scene) { return add_dragged_sphere(scene, p); });
+  bench::time_scene_steps(state, [&](Scene& scene) -> const Fluid& {
+    return *add_dragged_sphere(scene, p).fluid;
+  });
 }
 
 void BM_DragStepInSuspension(benchmark::State& state) {
   const Params p = defaults("drag_in_suspension", double(state.range(0)), 0.5);
-  run_steps(state, [&](Scene& scene) {
+  bench::time_scene_steps(state, [&](Scene& scene) -> const Fluid& {
     DraggedSphere d = add_dragged_sphere(scene, p);
     const SphereInSuspension s = add_suspension_around_sphere(scene, d, p);
     state.counters["DPs"] = double(scene.world.points[s.dp_set].size());
-    return d;
+    return *d.fluid;
   });
 }
 

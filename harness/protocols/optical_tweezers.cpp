@@ -6,18 +6,12 @@
 // particles and confinement the cell is filled with DPs (its cytosol, Section 6).
 #include <algorithm>
 #include <cmath>
-#include <numeric>
-#include <optional>
 
 #include "harness/checkpoint.hpp"
 #include "harness/measure/relaxation_fit.hpp"
 #include "harness/measure/steady_state.hpp"
-#include "harness/protocols/cell_setup.hpp"
-#include "harness/protocols/cytosol_setup.hpp"
-#include "harness/protocols/fluid_setup.hpp"
 #include "harness/protocols/registry.hpp"
-#include "solver/coupling/friction_coupling.hpp"
-#include "solver/external/point_loads.hpp"
+#include "harness/protocols/tweezers_setup.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace cytosol::harness {
@@ -40,42 +34,11 @@ double release_ratio(double lambda, double lambda_max) {
   return (l2 - 1) * (m2 + 1) / ((l2 + 1) * (m2 - 1));
 }
 
-// The `fraction` of nodes with the largest (sign +1) or smallest (-1) x.
-std::vector<std::size_t> end_nodes(const PointSet& nodes, double fraction, int sign) {
-  std::vector<std::size_t> idx(nodes.size());
-  std::iota(idx.begin(), idx.end(), std::size_t{0});
-  const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(fraction * nodes.size())));
-  std::partial_sort(idx.begin(), idx.begin() + n, idx.end(), [&](std::size_t a, std::size_t b) {
-    return sign * nodes.x[a].x() > sign * nodes.x[b].x();
-  });
-  idx.resize(n);
-  return idx;
-}
-
 PointOutcome run(const Params& p, Progress& progress) {
-  const Vec3 box(p.num("box_x_um"), p.num("box_y_um"), p.num("box_z_um"));
-  FluidSetup fs = fluid_setup(p, box, {false, false, false});
   Scene scene;
-  set_box(scene, fs);
-  auto& fluid = add_fluid(scene, fs);
-  const Mesh mesh = rbc_mesh(p);
-  const Cell cell = add_cell(scene, p, mesh, 0.5 * box);
-  // phi = 0 is the cell without DPs (Figure 6's phi = 0), whatever the case's effects.
-  std::optional<Cytosol> dps;
-  if (p.num("phi") > 0) {
-    if (!(p.has_effect("particles") && p.has_effect("confinement")))
-      throw BadInput("phi > 0 fills the cell with DPs: the case needs the effects particles and confinement");
-    dps = add_cytosol(scene, p, mesh, cell, 0.5 * box);
-  }
-  const PointSet& nodes = scene.world.points[cell.set];  // the point sets are complete now
-  const double F = p.num("force_nN"), fraction = p.num("end_fraction");
-  auto& loads = scene.add(std::make_unique<PointLoads>());
-  loads.add({cell.set, end_nodes(nodes, fraction, +1), Vec3(F, 0, 0)});
-  loads.add({cell.set, end_nodes(nodes, fraction, -1), Vec3(-F, 0, 0)});
-  const auto loaded_per_end = loads.groups()[0].points.size();
-  auto& coupling = scene.add(std::make_unique<FrictionCoupling>(fluid, fs.units));
-  coupling.couple(cell.set, cell.gamma);
-  if (dps) coupling.couple(dps->set, dps->gamma);
+  const TweezersScene tw = add_tweezers_scene(scene, p);
+  const PointSet& nodes = scene.world.points[tw.cell.set];
+  const auto loaded_per_end = tw.loads->groups()[0].points.size();  // the release clears them
   scene.check_time_step();
 
   std::vector<double> t_us, d_a, d_t;
@@ -101,14 +64,14 @@ PointOutcome run(const Params& p, Progress& progress) {
     const Diameters d = diameters(nodes);
     stretch = {{"series", series()},        {"steps", ss.steps},   {"converged", ss.converged},
                {"change_rel", ss.change_rel}, {"d_a_um", d.axial}, {"d_t_um", d.transversal}};
-    if (dps) stretch["leaks"] = dps->confinement->leaks(scene.world);
+    if (tw.dps) stretch["leaks"] = tw.dps->confinement->leaks(scene.world);
   }
 
   PointOutcome out;
   const double release_us = p.num("release_us");
   std::int64_t release_steps = 0;
   if (release_us > 0) {
-    loads.clear();
+    tw.loads->clear();
     const auto every = p.integer("release_sample_every");
     const auto n = static_cast<std::int64_t>(std::ceil(release_us / scene.world.dt_us / every));
     std::vector<double> t_s{0.0}, ratio{1.0};
@@ -141,25 +104,25 @@ PointOutcome run(const Params& p, Progress& progress) {
     out.measured["ratio_end"] = ratio.back();
     out.series["t_s"] = t_s;
     out.series["ratio"] = ratio;
-    if (dps) out.measured["leaks_released"] = double(dps->confinement->leaks(scene.world));
+    if (tw.dps) out.measured["leaks_released"] = double(tw.dps->confinement->leaks(scene.world));
   }
   out.measured["d_a_um"] = stretch.at("d_a_um");
   out.measured["d_t_um"] = stretch.at("d_t_um");
   out.measured["stretch_converged"] = stretch.at("converged").get<bool>() ? 1.0 : 0.0;
   out.measured["stretch_change_rel"] = stretch.at("change_rel");
-  out.measured["coupling_gamma_fg_us"] = cell.gamma;
+  out.measured["coupling_gamma_fg_us"] = tw.cell.gamma;
   out.measured["loaded_nodes_per_end"] = double(loaded_per_end);
-  if (dps) {
-    out.measured["n_dps"] = double(scene.world.points[dps->set].size());
-    out.measured["seed_d_min_um"] = dps->seed_d_min_um;
-    out.measured["dp_coupling_gamma_fg_us"] = dps->gamma;
+  if (tw.dps) {
+    out.measured["n_dps"] = double(scene.world.points[tw.dps->set].size());
+    out.measured["seed_d_min_um"] = tw.dps->seed_d_min_um;
+    out.measured["dp_coupling_gamma_fg_us"] = tw.dps->gamma;
     out.measured["leaks_stretched"] = stretch.at("leaks");
   }
   for (const auto& [name, values] : stretch.at("series").items()) out.series[name] = values;
   const std::int64_t steps = stretch.at("steps").get<std::int64_t>() + release_steps;
   out.effects = scene.effect_names();
   out.steps = steps;
-  out.fluid_node_updates = double(fluid.nodes()) * steps;
+  out.fluid_node_updates = double(tw.fluid->nodes()) * steps;
   out.by_effect_s = scene.cost_by_effect_s();
   return out;
 }
@@ -172,14 +135,9 @@ ProtocolSpec optical_tweezers_protocol() {
   s.doc = "Optical tweezers on the RBC (Section 6): equal and opposite forces on the nodes nearest "
           "each end of x until the diameters are steady (Table A6), then optionally the release "
           "and the decay of Eq. (7), read as t_c (Figure 6).";
-  s.parameters = concat(concat(concat(concat(fluid_parameters(), rbc_parameters()),
+  s.parameters = concat(concat(concat(concat(concat(fluid_parameters(), rbc_parameters()),
                                       membrane_parameters(paper_rbc_params(), "RBC")),
-                               cytosol_parameters()), {
-      positive("box_x_um", "um", 32.0, "periodic box along the stretch", 1e4),
-      positive("box_y_um", "um", 20.0, "periodic box, transversal", 1e4),
-      positive("box_z_um", "um", 16.0, "periodic box along the cell's short axis", 1e4),
-      number("force_nN", "nN", 0.192, "stretching force on each end", 0.0, 100.0),
-      positive("end_fraction", "", 0.05, "fraction of the nodes, nearest each end, sharing the force", 0.5),
+                               cytosol_parameters()), tweezers_parameters()), {
       integer("check_every", 2000, "steps between probes of the diameters", 1, 1e7),
       positive("steady_tol", "", 1e-4, "relative change of d_a per probe that counts as equilibrium", 1.0),
       integer("min_steps", 20000, "steps before the equilibrium test may stop the stretch", 0, 1e9),
