@@ -50,6 +50,20 @@ double MembraneEffect::dt_bound_us(const World& world) const {
   return explicit_dt_bound_us(model_.stiffness(), points(world).mass_fg);
 }
 
+// Where an edge lies, for a reader telling a cell's tip from its rim: its midpoint from the
+// centre of the cell's nodes, in um.
+std::string MembraneEffect::where(const World& world, int cell, int edge) const {
+  const std::span<const Vec3> x = cell_positions(world, cell);
+  const EdgeWings& e = model_.reference().edges.at(static_cast<std::size_t>(edge));
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& p : x) centre += p;
+  centre /= static_cast<double>(x.size());
+  const Vec3 mid = 0.5 * (x[e.b] + x[e.c]) - centre;
+  std::ostringstream at;
+  at << ", midpoint (" << mid.x() << ", " << mid.y() << ", " << mid.z() << ") um from the cell's centre";
+  return at.str();
+}
+
 std::string MembraneEffect::health(const World& world) const {
   for (int c = 0; c < cells_; ++c) {
     const MembraneDiagnostics d = model_.diagnostics(cell_positions(world, c));
@@ -58,7 +72,7 @@ std::string MembraneEffect::health(const World& world) const {
       why << "non-finite position of node " << d.first_non_finite_node << " in cell " << c;
     else if (d.max_edge_ratio > strain_limit)
       why << "edge stretch ratio lambda = " << d.max_edge_ratio << " above " << strain_limit
-          << " (edge " << d.max_ratio_edge << ") in cell " << c;
+          << " (edge " << d.max_ratio_edge << where(world, c, d.max_ratio_edge) << ") in cell " << c;
     else if (d.min_edge_ratio < 1.0 / strain_limit)
       why << "edge stretch ratio lambda = " << d.min_edge_ratio << " below 1/" << strain_limit
           << " (edge " << d.min_ratio_edge << ") in cell " << c;

@@ -39,6 +39,7 @@ class MembraneEffect final : public Effect {
   double strain_limit = 3.0;
 
  private:
+  std::string where(const World& world, int cell, int edge) const;
   // The effect's point set; throws std::invalid_argument if it is missing or
   // not cells * nodes long.
   const PointSet& points(const World& world) const;

@@ -103,18 +103,30 @@ std::string Scene::time_step_hint(const Effect& e) const {
 }
 
 void Scene::check_health() const {
+  std::ostringstream msg;
+  bool first = true;
   for (const auto& e : effects_) {
-    std::string why = e->health(world);
-    if (!why.empty()) {
-      std::ostringstream msg;
-      const std::string prefix = std::string(e->name()) + ":";
-      if (why.rfind(prefix, 0) != 0) msg << prefix << " ";  // effects may name themselves
-      msg << why << " at step " << world.step;
-      if (const std::string cause = e->likely_cause(world); !cause.empty()) msg << "; likely cause: " << cause;
-      msg << time_step_hint(*e);
-      throw Unstable(msg.str());
+    const std::string why = e->health(world);
+    if (why.empty()) continue;
+    const std::string prefix = std::string(e->name()) + ":";
+    const std::string named = why.rfind(prefix, 0) == 0 ? why : prefix + " " + why;  // effects may name themselves
+    if (!first) {
+      // What the other effects saw at the same step tells a cause from its consequences.
+      msg << "; also " << named;
+      continue;
+    }
+    first = false;
+    msg << named << " at step " << world.step;
+    if (const std::string cause = e->likely_cause(world); !cause.empty()) msg << "; likely cause: " << cause;
+    msg << time_step_hint(*e);
+    try {
+      // Another effect's bound may have tightened past dt since the build (DPs crowding).
+      if (const TimeStepBound b = dt_bound(); b.effect != e->name() && std::isfinite(b.dt_us))
+        msg << "; the tightest bound now: " << b.effect << " " << b.dt_us << " us";
+    } catch (const std::exception&) {
     }
   }
+  if (!first) throw Unstable(msg.str());
   for (const auto& set : world.points)
     for (std::size_t i = 0; i < set.size(); ++i)
       if (!set.x[i].allFinite() || !set.v[i].allFinite()) {
