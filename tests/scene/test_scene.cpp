@@ -65,31 +65,30 @@ TEST(Scene, RefusesATimeStepPastAnEffectsBound) {
   }
 }
 
-TEST(Scene, WatchdogNamesTheEffectAndTheStep) {
-  Scene s = one_point(1.0, 2.5);  // unstable: the amplitude grows
+// The watchdog's message for a scene run until it stops (empty if it never does).
+std::string watchdog_message(Scene& s) {
   s.watch_every = 1;
   try {
     s.run(100);
-    FAIL();
   } catch (const Unstable& e) {
-    const std::string m = e.what();
-    EXPECT_EQ(m.rfind("spring: amplitude", 0), 0u) << m;
-    EXPECT_NE(m.find("at step"), std::string::npos) << m;
+    return e.what();
   }
+  return {};
+}
+
+TEST(Scene, WatchdogNamesTheEffectAndTheStep) {
+  Scene s = one_point(1.0, 2.5);  // unstable: the amplitude grows
+  const std::string m = watchdog_message(s);
+  EXPECT_EQ(m.rfind("spring: amplitude", 0), 0u) << m;
+  EXPECT_NE(m.find("at step"), std::string::npos) << m;
 }
 
 TEST(Scene, WatchdogAlsoSaysWhatTheOtherEffectsSawAtThatStep) {
   Scene s = one_point(1.0, 1.5);  // two springs: bound 2 sqrt(m / 2k) = 1.41, unstable
   s.add(std::make_unique<Spring>(1.0));
-  s.watch_every = 1;
-  try {
-    s.run(100);
-    FAIL();
-  } catch (const Unstable& e) {
-    const std::string m = e.what();
-    EXPECT_EQ(m.rfind("spring: amplitude", 0), 0u) << m;
-    const auto also = m.find("; also spring: amplitude");
-    ASSERT_NE(also, std::string::npos) << m;
-    EXPECT_LT(m.find(" at step "), also) << "the step belongs to the first report: " << m;
-  }
+  const std::string m = watchdog_message(s);
+  EXPECT_EQ(m.rfind("spring: amplitude", 0), 0u) << m;
+  const auto also = m.find("; also spring: amplitude");
+  ASSERT_NE(also, std::string::npos) << m;
+  EXPECT_LT(m.find(" at step "), also) << "the step belongs to the first report: " << m;
 }
