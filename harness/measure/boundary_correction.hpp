@@ -32,6 +32,18 @@ struct BoundaryCorrection {
 BoundaryCorrection fit_boundary_correction(const std::vector<double>& R_over_L,
                                            const std::vector<double>& v_over_v_inf);
 
+// The first reflection with the sphere's own hydrodynamic radius: v / v_inf = s (1 - a x), where
+// s = R / R_h is how much faster the discrete sphere moves than Stokes' sphere of radius R in an
+// infinite domain (its friction and mesh set R_h, not R). Needs two or more distinct x; the
+// same validation as fit_boundary_correction otherwise.
+struct FirstReflection {
+  double s = 1.0;
+  double a = 0.0;
+  int points = 0;
+};
+FirstReflection fit_first_reflection(const std::vector<double>& R_over_L,
+                                     const std::vector<double>& v_over_v_inf);
+
 // v / v_inf at x = R / L.
 double velocity_ratio(const BoundaryCorrection& c, double R_over_L);
 // The velocity in an infinite domain of a sphere measured at v in a box of R / L = x: v over

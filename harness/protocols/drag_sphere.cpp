@@ -47,9 +47,17 @@ json summarize(const json& points) {
   }
   const BoundaryCorrection c = fit_boundary_correction(x, ratio);
   const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
-  return {{"boundary_correction",
-           {{"form", "v / v_inf = 1 - a R/L + b (R/L)^3"}, {"a", c.a}, {"b", c.b}, {"points", c.points},
-            {"R_over_L_min", *lo}, {"R_over_L_max", *hi}}}};
+  json out = {{"boundary_correction",
+               {{"form", "v / v_inf = 1 - a R/L + b (R/L)^3"}, {"a", c.a}, {"b", c.b}, {"points", c.points},
+                {"R_over_L_min", *lo}, {"R_over_L_max", *hi}}}};
+  if (*lo < *hi) {
+    const FirstReflection f = fit_first_reflection(x, ratio);
+    out["first_reflection"] = {{"form", "v / v_inf = s (1 - a R/L), s = R / R_h"},
+                               {"s", f.s},
+                               {"a", f.a},
+                               {"points", f.points}};
+  }
+  return out;
 }
 
 }  // namespace

@@ -11,7 +11,8 @@ from plotting import each_series, groups, points_with
 @figure("stokes_drag_box_sweep",
         caption="Figure 4: boundary effect (v_term - v_inf) / v_inf against R/L, one marker set per sphere radius R, "
                 "with the paper's Table 2 (R = 3 µm); line: the result's summary, v/v_inf = 1 - a R/L + b (R/L)^3 fitted "
-                "by cytosol to every point (a alone from a single R/L).")
+                "by cytosol to every point (a alone from a single R/L); dotted, with two or more R/L: s (1 - a R/L), "
+                "s = R / R_h the discrete sphere's speed-up over Stokes' sphere of radius R.")
 def boundary_effect(result, refs, fig):
     f = points_with(result, "sphere_radius_um", "box_um", "boundary_effect_pct")
     f["R_over_L"] = f["sphere_radius_um"] / f["box_um"]
@@ -19,12 +20,16 @@ def boundary_effect(result, refs, fig):
     for label, g in groups(f, ["sphere_radius_um"]):
         g = g.sort_values("R_over_L")
         ax.plot(g["R_over_L"], g["boundary_effect_pct"], "o", label=label)
-    fit = result.data.get("summary", {}).get("boundary_correction")
-    if fit:
+    summary = result.data.get("summary", {})
+    xs = np.linspace(0.0, 1.15 * max(f["R_over_L"].max(), 0.06), 100)
+    if fit := summary.get("boundary_correction"):
         a, b = fit["a"], fit["b"]
-        xs = np.linspace(0.0, 1.15 * max(f["R_over_L"].max(), 0.06), 100)
         ax.plot(xs, 100.0 * (-a * xs + b * xs ** 3), "-", color="grey",
                 label=f"fit: a = {number(a)}, b = {number(b)}")
+    if fit := summary.get("first_reflection"):
+        s, a = fit["s"], fit["a"]
+        ax.plot(xs, 100.0 * (s * (1 - a * xs) - 1), ":", color="grey",
+                label=f"fit: s (1 - a R/L), s = R/R_h = {number(s)}, a = {number(a)}")
     table2 = dict(refs.find(r"table2\.R_over_L\.L(\d+)"))
     effect = dict(refs.find(r"table2\.boundary_effect_pct\.L(\d+)"))
     xs = [table2[k] for k in effect if k in table2]

@@ -78,9 +78,24 @@ TEST(BoundaryCorrection, TheDragSweepSummaryFitsEveryPointOfTheResult) {
   const auto* drag = find_protocol("drag_sphere");
   ASSERT_NE(drag, nullptr);
   ASSERT_TRUE(drag->summarize);
-  const auto fit = drag->summarize(points).at("boundary_correction");
+  const auto summary = drag->summarize(points);
+  const auto fit = summary.at("boundary_correction");
+  EXPECT_EQ(summary.at("first_reflection").at("points").get<int>(), 4);
   EXPECT_EQ(fit.at("points").get<int>(), 4);
   EXPECT_NEAR(fit.at("a").get<double>(), a, 1e-9);
   EXPECT_NEAR(fit.at("b").get<double>(), b, 1e-6);
   EXPECT_DOUBLE_EQ(fit.at("R_over_L_min").get<double>(), 0.0075);
+}
+
+TEST(BoundaryCorrection, FirstReflectionSeparatesTheHydrodynamicRadiusFromTheWalls) {
+  // A sphere 5% faster than Stokes' with radius R (R_h = R / 1.05) behind walls of a = 3.6.
+  const double s = 1.05, a = 3.6;
+  std::vector<double> x = {0.015, 0.03, 0.06}, r;
+  for (double xi : x) r.push_back(s * (1.0 - a * xi));
+  const auto f = fit_first_reflection(x, r);
+  EXPECT_NEAR(f.s, s, 1e-12);
+  EXPECT_NEAR(f.a, a, 1e-10);
+  EXPECT_EQ(f.points, 3);
+  EXPECT_THROW(fit_first_reflection({0.03, 0.03}, {0.9, 0.9}), std::invalid_argument);
+  EXPECT_THROW(fit_first_reflection({0.03, 0.7}, {0.9, 0.5}), std::invalid_argument);
 }

@@ -132,7 +132,9 @@ def stokes_drag_box_sweep(tier="full"):
     r = result("stokes_drag_box_sweep", tier, points, checks, source="Table 2, Figure 4, Section 5.2.2")
     # the made-up effect above is -2.88 R/L: what drag_sphere's summarize fits to it
     r["summary"] = {"boundary_correction": {"form": "v / v_inf = 1 - a R/L + b (R/L)^3", "a": 2.88, "b": 0.0,
-                                            "points": len(points)}}
+                                            "points": len(points)},
+                    "first_reflection": {"form": "v / v_inf = s (1 - a R/L), s = R / R_h", "s": 1.0, "a": 2.88,
+                                         "points": len(points)}}
     return r
 
 
