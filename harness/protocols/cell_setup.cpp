@@ -19,6 +19,10 @@ std::vector<KeySpec> membrane_parameters(const MembraneParams& d, const std::str
       number("k_v", "nN/um^2", d.k_v, "volume" + from, 0, 1e6),
       number("k_visc", "nN us/um", 0.0, "membrane viscosity on each edge (beyond the paper)", 0, 1e6),
       positive("node_mass_fg", "fg", 1.0, "mass of each mesh node", 1e6),
+      number("strain_limit", "", 3.0,
+             "watchdog, no physics: the run stops once an edge is stretched beyond this ratio of its "
+             "relaxed length or compressed below its inverse",
+             1.0, 1e3),
       choice("coupling_rule", {"busik2018", "fixed"}, "busik2018",
              "IB-DC friction: the group's rule for meshes, or coupling_fg_us"),
       positive("coupling_fg_us", "nN s/m", 1.0, "IB-DC friction per node when the rule is fixed", 1e6),
@@ -55,7 +59,8 @@ Cell add_cell(Scene& scene, const Params& p, const Mesh& mesh, const Vec3& centr
   c.set = scene.world.points.size();
   const Vec3 centres[] = {centre_um};
   scene.world.points.push_back(make_cell_points(mesh, centres, "cell", p.num("node_mass_fg")));
-  scene.add(std::make_unique<MembraneEffect>(MembraneModel(mesh, mp), c.set, 1));
+  scene.add(std::make_unique<MembraneEffect>(MembraneModel(mesh, mp), c.set, 1)).strain_limit =
+      p.num("strain_limit");
   const AreaVolume av = area_and_volume(mesh);
   c.area_um2 = av.area_um2;
   c.volume_um3 = av.volume_um3;
