@@ -37,8 +37,29 @@ struct NodeSpan {
   int count;
 };
 
+namespace collision_detail {
+
+// acc + k x for a lattice velocity component k in {-1, 0, 1}. In the unrolled
+// loops below k is a constant and this folds to acc, acc + x or acc - x: under
+// IEEE rules the compiler may not drop a 0 * x term by itself, and the zero
+// components are nearly half of the D3Q19 sums.
 template <class T>
-inline void collide(const NodeSpan<T>& s, const Relaxation<T>& r) {
+inline T plus(T acc, int k, T x) {
+  return k == 0 ? acc : k > 0 ? acc + x : acc - x;
+}
+
+// c . (x, y, z) over the nonzero components of c, in the order x, y, z.
+template <class T>
+inline T dot(const int (&c)[3], T x, T y, T z) {
+  if (c[0] != 0) return plus(plus(c[0] > 0 ? x : -x, c[1], y), c[2], z);
+  if (c[1] != 0) return plus(c[1] > 0 ? y : -y, c[2], z);
+  return c[2] > 0 ? z : -z;
+}
+
+// The collision loop; `shifted` adds the moving-wall terms (rows with none skip
+// 38 additions per node).
+template <bool shifted, class T>
+inline void collide_run(const NodeSpan<T>& s, const Relaxation<T>& r) {
   using namespace d3q19;
   T* pop[Q];
   T shift[Q];
@@ -60,16 +81,16 @@ inline void collide(const NodeSpan<T>& s, const Relaxation<T>& r) {
   for (int i = 0; i < s.count; ++i) {
     T f[Q];
 #pragma GCC unroll 19
-    for (int q = 0; q < Q; ++q) f[q] = pop[q][i] + shift[q];
+    for (int q = 0; q < Q; ++q) f[q] = shifted ? pop[q][i] + shift[q] : pop[q][i];
 
     T drho = f[0], jx = 0, jy = 0, jz = 0;
 #pragma GCC unroll 9
     for (int q = 1; q <= pairs; ++q) {
       drho += f[q] + f[q + pairs];
       const T odd = f[q] - f[q + pairs];
-      jx += T(c[q][0]) * odd;
-      jy += T(c[q][1]) * odd;
-      jz += T(c[q][2]) * odd;
+      jx = plus(jx, c[q][0], odd);
+      jy = plus(jy, c[q][1], odd);
+      jz = plus(jz, c[q][2], odd);
     }
     const T Fx = r.body[0] + fx[i], Fy = r.body[1] + fy[i], Fz = r.body[2] + fz[i];
     const T rho = T(1) + drho;
@@ -86,22 +107,35 @@ inline void collide(const NodeSpan<T>& s, const Relaxation<T>& r) {
 
     const T feq0 = T(w[0]) * (drho - T(1.5) * rho * usq);
     const T rest = f[0] - we * (f[0] - feq0) - ge * T(w[0]) * T(3) * uF;
-    pop[0][i] = rest + shift[0];
+    pop[0][i] = shifted ? rest + shift[0] : rest;
 #pragma GCC unroll 9
     for (int q = 1; q <= pairs; ++q) {
       const int qbar = q + pairs;
-      const T cu = T(c[q][0]) * ux + T(c[q][1]) * uy + T(c[q][2]) * uz;
-      const T cF = T(c[q][0]) * Fx + T(c[q][1]) * Fy + T(c[q][2]) * Fz;
+      const T cu = dot(c[q], ux, uy, uz);
+      const T cF = dot(c[q], Fx, Fy, Fz);
       const T feq_even = T(w[q]) * (drho + rho * (T(4.5) * cu * cu - T(1.5) * usq));
       const T feq_odd = T(w[q]) * T(3) * rho * cu;
       const T source_even = T(w[q]) * (T(9) * cu * cF - T(3) * uF);
       const T source_odd = T(w[q]) * T(3) * cF;
       const T even = we * (T(0.5) * (f[q] + f[qbar]) - feq_even) - ge * source_even;
       const T odd = wo * (T(0.5) * (f[q] - f[qbar]) - feq_odd) - go * source_odd;
-      pop[qbar][i] = f[q] - even - odd + shift[qbar];
-      pop[q][i] = f[qbar] - even + odd + shift[q];
+      const T to_qbar = f[q] - even - odd, to_q = f[qbar] - even + odd;
+      pop[qbar][i] = shifted ? to_qbar + shift[qbar] : to_qbar;
+      pop[q][i] = shifted ? to_q + shift[q] : to_q;
     }
   }
+}
+
+}  // namespace collision_detail
+
+template <class T>
+inline void collide(const NodeSpan<T>& s, const Relaxation<T>& r) {
+  bool shifted = false;
+  for (int q = 0; q < d3q19::Q; ++q) shifted |= s.shift[q] != T(0);
+  if (shifted)
+    collision_detail::collide_run<true>(s, r);
+  else
+    collision_detail::collide_run<false>(s, r);
 }
 
 }  // namespace cytosol
