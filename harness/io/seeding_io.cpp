@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -131,7 +132,8 @@ particles::Seeding read_seeding(const std::string& path) {
   }
 
   constexpr std::array<std::string_view, 3> kAxis = {"x", "y", "z"};
-  s.x.reserve(n);
+  // The header's n is untrusted: reserve no more than the file could hold ("0 0 0\n" per point).
+  s.x.reserve(std::min<std::uintmax_t>(n, std::filesystem::file_size(path) / 6));
   std::size_t line = 1;
   while (std::getline(in, text)) {
     ++line;

@@ -81,5 +81,14 @@ TEST_F(SeedingFile, ErrorsNameTheFileAndTheLine) {
   EXPECT_THROW(read_seeding(path("missing.txt")), SeedingFileError);
 }
 
+TEST_F(SeedingFile, AHugeCountInTheHeaderIsACountMismatchNotAnAllocation) {
+  // A ci/fuzz finding: the header's n went straight into reserve().
+  const std::string text =
+      "# cytosol-seeding v1 r_h_um=0.2 phi=0.45 box_um=2,2,2 periodic=1,0,0 seed=42 n=2333333333335\n"
+      "0 1 1\n";
+  EXPECT_NE(error_for(text).find("found 1 positions, the header says n = 2333333333335"), std::string::npos)
+      << error_for(text);
+}
+
 }  // namespace
 }  // namespace cytosol::harness
