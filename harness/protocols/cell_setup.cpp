@@ -18,6 +18,11 @@ std::vector<KeySpec> membrane_parameters(const MembraneParams& d, const std::str
       number("k_ag", "nN/um", d.k_ag, "global area" + from, 0, 1e6),
       number("k_v", "nN/um^2", d.k_v, "volume" + from, 0, 1e6),
       number("k_visc", "nN us/um", 0.0, "membrane viscosity on each edge (beyond the paper)", 0, 1e6),
+      choice("local_area", {"oif", "gradient", "hybrid"}, "oif",
+             "local-area force: oif, ESPResSo's centroid form (the paper's); gradient, -grad of "
+             "(k_al / 4)(A - A0)^2 / A0, Fedosov's local-area energy, equal to oif near rest; "
+             "hybrid, oif on dilated triangles and gradient on compressed ones (both beyond the "
+             "paper; solver/membrane/membrane_params.hpp)"),
       positive("node_mass_fg", "fg", 1.0, "mass of each mesh node", 1e6),
       number("strain_limit", "", 3.0,
              "watchdog, no physics: the run stops once an edge is stretched beyond this ratio of its "
@@ -55,6 +60,10 @@ Cell add_cell(Scene& scene, const Params& p, const Mesh& mesh, const Vec3& centr
   mp.k_ag = p.num("k_ag");
   mp.k_v = p.num("k_v");
   mp.k_visc = p.num("k_visc");
+  const std::string form = p.str("local_area");
+  mp.local_area = form == "gradient" ? LocalAreaForm::gradient
+                  : form == "hybrid" ? LocalAreaForm::hybrid
+                                     : LocalAreaForm::oif;
   Cell c;
   c.set = scene.world.points.size();
   const Vec3 centres[] = {centre_um};

@@ -2,6 +2,10 @@
 // membrane sphere dragged by a constant force through a fluid at rest in a
 // closed cube with no-slip walls; terminal velocity against Stokes' v_inf.
 #include <algorithm>
+#include <map>
+#include <set>
+#include <utility>
+#include <vector>
 
 #include "harness/measure/boundary_correction.hpp"
 #include "harness/protocols/drag_setup.hpp"
@@ -36,15 +40,9 @@ PointOutcome run(const Params& p, Progress& progress) {
   return out;
 }
 
-// Figure 4's correction, fitted once over every point of the sweep (all radii: the paper
-// says the effect depends on R / L alone), for the report and for users correcting their
-// own drag measurements.
-json summarize(const json& points) {
-  std::vector<double> x, ratio;
-  for (const auto& p : points) {
-    x.push_back(p.at("measured").at("R_over_L").get<double>());
-    ratio.push_back(p.at("measured").at("velocity_ratio").get<double>());
-  }
+// The fits of one set of points: Figure 4's correction, and with two or more R/L the first
+// reflection with the discrete sphere's own radius.
+json fits(const std::vector<double>& x, const std::vector<double>& ratio) {
   const BoundaryCorrection c = fit_boundary_correction(x, ratio);
   const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
   json out = {{"boundary_correction",
@@ -60,6 +58,57 @@ json summarize(const json& points) {
   return out;
 }
 
+// Figure 4's correction, fitted over the points of one resolution (grid_um, dt_us), all radii
+// (the paper says the effect depends on R / L alone), for the report and for users correcting
+// their own drag measurements. A sweep of several resolutions (the full tier's coarse-grid and
+// large-step points, the accuracy against cost) is fitted per resolution in "by_resolution";
+// the top-level fits are the finest grid's, at its smallest time step, so that the cheap
+// points never enter Figure 4's line. "by_radius" fits the first reflection of each radius
+// alone (at that resolution, where the radius has two or more R/L): the paper's claim holds
+// where s = R / R_h is 1 for every radius and a is one number.
+json summarize(const json& points) {
+  auto knob = [](const json& p, const char* k) {
+    const json& a = p.at("parameters");
+    return a.contains(k) && a.at(k).is_number() ? a.at(k).get<double>() : 0.0;
+  };
+  struct Series {
+    std::vector<double> x, ratio;
+  };
+  // (grid_um, dt_us) -> every radius together, and each radius alone
+  std::map<std::pair<double, double>, std::pair<Series, std::map<double, Series>>> by;
+  for (const auto& p : points) {
+    auto& [all, radii] = by[{knob(p, "grid_um"), knob(p, "dt_us")}];
+    const double x = p.at("measured").at("R_over_L").get<double>();
+    const double ratio = p.at("measured").at("velocity_ratio").get<double>();
+    for (Series* s : {&all, &radii[knob(p, "sphere_radius_um")]}) {
+      s->x.push_back(x);
+      s->ratio.push_back(ratio);
+    }
+  }
+  if (by.empty()) return json();
+  const auto& [finest, reference] = *by.begin();
+  json out = fits(reference.first.x, reference.first.ratio);
+  json by_radius = json::array();
+  for (const auto& [R, s] : reference.second) {
+    if (R <= 0.0 || std::set<double>(s.x.begin(), s.x.end()).size() < 2) continue;
+    const FirstReflection f = fit_first_reflection(s.x, s.ratio);
+    by_radius.push_back({{"sphere_radius_um", R}, {"s", f.s}, {"a", f.a}, {"R_h_um", R / f.s},
+                         {"points", f.points}});
+  }
+  if (by_radius.size() > 1) out["by_radius"] = by_radius;
+  if (by.size() > 1) {
+    out["resolution"] = {{"grid_um", finest.first}, {"dt_us", finest.second}};
+    out["by_resolution"] = json::array();
+    for (const auto& [res, series] : by) {
+      json r = fits(series.first.x, series.first.ratio);
+      r["grid_um"] = res.first;
+      r["dt_us"] = res.second;
+      out["by_resolution"].push_back(r);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 ProtocolSpec drag_sphere_protocol() {
@@ -70,7 +119,10 @@ ProtocolSpec drag_sphere_protocol() {
   s.parameters = concat(concat(concat(concat(fluid_parameters(), sphere_parameters()),
                                       membrane_parameters(paper_sphere_params(), "sphere")),
                                drag_parameters()),
-                        steady_parameters());
+                        concat(steady_parameters(),
+                               {text("group", "",
+                                     "a label that selects points in checks and figures (e.g. two radii at "
+                                     "one R/L); no physics")}));
   s.required_effects = {"fluid", "walls", "membrane", "coupling", "external"};
   s.measures = {
       {"terminal_velocity_mm_s", "mm/s", "mean node velocity along the force at the end"},

@@ -7,13 +7,19 @@
 // per triangle, since sum m_i = 0 and sum x_i x m_i = 0.
 #include <span>
 
+#include "solver/membrane/membrane_params.hpp"
 #include "solver/membrane/membrane_reference.hpp"
 
 namespace cytosol {
 
-// k_al in nN/um; adds to f (nN).
-void add_local_area_forces(const MembraneReference& ref, double k_al, std::span<const Vec3> x,
-                           std::span<Vec3> f);
+// k_al in nN/um; adds to f (nN) in the chosen form (membrane_params.hpp): the oif form above,
+// the gradient form, F_i = -dE/dx_i with E = sum_T (k_al / 4)(A_T - A0_T)^2 / A0_T (along each
+// triangle's altitudes; on an equilateral triangle the oif force times A / A0), or hybrid,
+// oif on the triangles with A >= A0 and the gradient on the others.
+void add_local_area_forces(const MembraneReference& ref, double k_al, LocalAreaForm form,
+                           std::span<const Vec3> x, std::span<Vec3> f);
+// That E, nN um; the gradient form's energy.
+double local_area_energy(const MembraneReference& ref, double k_al, std::span<const Vec3> x);
 
 // k_ag in nN/um; area_um2 is the cell's current total area S.
 void add_global_area_forces(const MembraneReference& ref, double k_ag, double area_um2,

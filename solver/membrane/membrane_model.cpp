@@ -39,7 +39,7 @@ void MembraneModel::add_forces(std::span<const Vec3> x, std::span<const Vec3> v,
   if (p.k_visc != 0.0 || !v.empty()) require_size("velocities", v.size(), nodes());
   if (p.k_s != 0.0 || p.k_slin != 0.0) add_stretching_forces(ref_, p.k_s, p.k_slin, x, f);
   if (p.k_b != 0.0) add_bending_forces(ref_, p.k_b, x, f);
-  if (p.k_al != 0.0) add_local_area_forces(ref_, p.k_al, x, f);
+  if (p.k_al != 0.0) add_local_area_forces(ref_, p.k_al, p.local_area, x, f);
   if (p.k_ag != 0.0 || p.k_v != 0.0) {
     const AreaVolume now = area_and_volume(x, ref_.triangles);
     if (p.k_ag != 0.0) add_global_area_forces(ref_, p.k_ag, now.area_um2, x, f);
@@ -52,8 +52,10 @@ double MembraneModel::energy(std::span<const Vec3> x) const {
   require_size("positions", x.size(), nodes());
   const MembraneParams& p = params_;
   const double volume = p.k_v != 0.0 ? area_and_volume(x, ref_.triangles).volume_um3 : ref_.V0_um3;
+  const double local_area =
+      p.local_area == LocalAreaForm::gradient ? local_area_energy(ref_, p.k_al, x) : 0.0;
   return stretching_energy(ref_, p.k_s, p.k_slin, x) + bending_energy(ref_, p.k_b, x) +
-         volume_energy(ref_, p.k_v, volume);
+         local_area + volume_energy(ref_, p.k_v, volume);
 }
 
 }  // namespace cytosol

@@ -30,7 +30,8 @@ class MembraneModel {
   // Positions are unwrapped (the cell is not cut by a periodic boundary).
   void add_forces(std::span<const Vec3> x, std::span<const Vec3> v, std::span<Vec3> f) const;
 
-  // The terms that have one: stretching, bending and volume, 1e-18 J.
+  // The terms that have one: stretching, bending, volume and the gradient form of local
+  // area (LocalAreaForm), 1e-18 J.
   double energy(std::span<const Vec3> x) const;
 
   MembraneDiagnostics diagnostics(std::span<const Vec3> x) const { return diagnose(ref_, x); }

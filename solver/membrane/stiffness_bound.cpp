@@ -48,7 +48,14 @@ StiffnessBound stiffness_bound(const MembraneReference& ref, const MembraneParam
     for (int k = 0; k < 3; ++k) {
       const int i = t[k];
       const Vec3 m = h - x[i];
-      row[i] += p.k_al * m.norm() * grad_a_sum / m2;
+      // oif: k_al |m_i| sum_j |grad_j A| / sum |m|^2; gradient: the rank-one Hessian
+      // (k_al / 2 A0) grad_i A grad_j A^T at rest; hybrid: the larger.
+      const double oif_row = p.k_al * m.norm() * grad_a_sum / m2;
+      const double gradient_row =
+          0.25 * p.k_al * (x[t[(k + 1) % 3]] - x[t[(k + 2) % 3]]).norm() * grad_a_sum / area;
+      row[i] += p.local_area == LocalAreaForm::oif        ? oif_row
+                : p.local_area == LocalAreaForm::gradient ? gradient_row
+                                                          : std::max(oif_row, gradient_row);
       u[i] += area * m / m2;
       grad_s[i] += triangle_area_gradient(x[i], x[t[(k + 1) % 3]], x[t[(k + 2) % 3]]);
       grad_v[i] += area_normal / 3.0;

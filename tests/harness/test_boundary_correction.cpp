@@ -87,6 +87,31 @@ TEST(BoundaryCorrection, TheDragSweepSummaryFitsEveryPointOfTheResult) {
   EXPECT_DOUBLE_EQ(fit.at("R_over_L_min").get<double>(), 0.0075);
 }
 
+TEST(BoundaryCorrection, TheDragSweepSummaryFitsTheFinestResolutionAndEachRadius) {
+  // Reference points (grid 1, dt 0.05) of two radii with their own s = R / R_h, and coarse-grid
+  // points whose ratios are 10% low: Figure 4's fit must see only the reference.
+  const double a = 3.6;
+  cytosol::harness::json points = cytosol::harness::json::array();
+  auto add = [&](double grid, double R, double s, double x) {
+    points.push_back({{"parameters", {{"grid_um", grid}, {"dt_us", 0.05}, {"sphere_radius_um", R}}},
+                      {"measured", {{"R_over_L", x}, {"velocity_ratio", s * (1.0 - a * x)}}}});
+  };
+  for (double x : {0.03, 0.06}) add(1.0, 3.0, 1.05, x), add(1.0, 2.0, 1.0, 0.5 * x), add(2.0, 3.0, 0.95, x);
+  const auto summary = find_protocol("drag_sphere")->summarize(points);
+  EXPECT_EQ(summary.at("boundary_correction").at("points").get<int>(), 4);
+  EXPECT_DOUBLE_EQ(summary.at("resolution").at("grid_um").get<double>(), 1.0);
+  ASSERT_EQ(summary.at("by_resolution").size(), 2u);
+  EXPECT_EQ(summary.at("by_resolution")[1].at("boundary_correction").at("points").get<int>(), 2);
+  const auto& radii = summary.at("by_radius");
+  ASSERT_EQ(radii.size(), 2u);
+  for (const auto& r : radii) {
+    const double expected_s = r.at("sphere_radius_um").get<double>() == 3.0 ? 1.05 : 1.0;
+    EXPECT_NEAR(r.at("s").get<double>(), expected_s, 1e-10);
+    EXPECT_NEAR(r.at("a").get<double>(), a, 1e-9);
+  }
+  EXPECT_TRUE(find_protocol("drag_sphere")->summarize(cytosol::harness::json::array()).is_null());
+}
+
 TEST(BoundaryCorrection, FirstReflectionSeparatesTheHydrodynamicRadiusFromTheWalls) {
   // A sphere 5% faster than Stokes' with radius R (R_h = R / 1.05) behind walls of a = 3.6.
   const double s = 1.05, a = 3.6;

@@ -85,12 +85,19 @@ MembraneParams with(double MembraneParams::*k, double value) {
   return p;
 }
 
+MembraneParams gradient_local_area(double k_al) {
+  MembraneParams p = with(&MembraneParams::k_al, k_al);
+  p.local_area = LocalAreaForm::gradient;
+  return p;
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Oif, EnergyTerm,
     testing::Values(EnergyCase{"stretching", with(&MembraneParams::k_s, 0.9)},
                     EnergyCase{"linear_stretching", with(&MembraneParams::k_slin, 0.5)},
                     EnergyCase{"bending", with(&MembraneParams::k_b, 0.7)},
                     EnergyCase{"volume", with(&MembraneParams::k_v, 0.9)},
+                    EnergyCase{"local_area_gradient", gradient_local_area(0.9)},
                     EnergyCase{"paper_rbc_all_energy_terms",
                                MembraneParams{0.009, 0.0, 0.007, 0.0, 0.0, 0.9, 0.0}}),
     [](const auto& info) { return info.param.term; });

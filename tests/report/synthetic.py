@@ -116,25 +116,32 @@ def empty_channel_viscosity(tier="full"):
 def stokes_drag_box_sweep(tier="full"):
     points, checks = [], []
     v_inf = ref("text.v_inf_mm_s")
-    for radius in (2.0, 3.0, 4.0):
-        for box in (50, 100, 200, 400):
-            effect = -2.4 * radius / box * 100 * 1.2
-            v_term = v_inf * (1 + effect / 100)
-            t = np.linspace(0, 4000, 50)
-            points.append(point({"box_um": box, "sphere_radius_um": radius, "force_nN": 0.4},
-                                {"terminal_velocity_mm_s": v_term, "boundary_effect_pct": effect},
-                                {"t_us": list(t), "v_mm_s": list(v_term * (1 - np.exp(-t / 500)))},
-                                wall_s=box**3 * 1e-5, effects=("fluid", "walls", "membrane", "coupling", "external")))
-            if radius == 3.0:
-                checks.append(check("terminal_velocity_mm_s", v_term, ref(f"table2.v_term_mm_s.L{box}"), rel=0.03,
-                                    at={"box_um": box, "sphere_radius_um": 3.0}, unit="mm/s",
-                                    reference_name=f"table2.v_term_mm_s.L{box}"))
+    # the paper's resolution, then the full tier's coarse-grid and large-step points (R = 3 um): grid 2 um makes
+    # the sphere 10% slower on 1/8 of the nodes, dt 0.1 us 1% slower at half the steps
+    settings = [(radius, box, 1.0, 0.05) for radius in (2.0, 3.0, 4.0) for box in (50, 100, 200, 400)]
+    settings += [(3.0, 50, 2.0, 0.05), (3.0, 100, 2.0, 0.05), (3.0, 200, 2.0, 0.05), (3.0, 50, 1.0, 0.1)]
+    for radius, box, grid, dt in settings:
+        effect = -2.4 * radius / box * 100 * 1.2
+        slower = (1 - 0.1 * (grid - 1)) * (1 - 0.25 * (dt - 0.05))
+        v_term = v_inf * (1 + effect / 100) * slower
+        t = np.linspace(0, 4000, 50)
+        points.append(point({"box_um": box, "sphere_radius_um": radius, "force_nN": 0.4, "grid_um": grid, "dt_us": dt},
+                            {"terminal_velocity_mm_s": v_term, "boundary_effect_pct": 100 * (v_term / v_inf - 1)},
+                            {"t_us": list(t), "v_mm_s": list(v_term * (1 - np.exp(-t / 500)))},
+                            wall_s=box**3 * 1e-5 / grid**3 * 0.05 / dt, steps=round(box**2 * 1.2 * 0.05 / dt),
+                            effects=("fluid", "walls", "membrane", "coupling", "external")))
+        if (radius, grid, dt) == (3.0, 1.0, 0.05):
+            checks.append(check("terminal_velocity_mm_s", v_term, ref(f"table2.v_term_mm_s.L{box}"), rel=0.03,
+                                at={"box_um": box, "sphere_radius_um": 3.0, "grid_um": 1.0, "dt_us": 0.05},
+                                unit="mm/s", reference_name=f"table2.v_term_mm_s.L{box}"))
     r = result("stokes_drag_box_sweep", tier, points, checks, source="Table 2, Figure 4, Section 5.2.2")
-    # the made-up effect above is -2.88 R/L: what drag_sphere's summarize fits to it
+    # the made-up effect above is -2.88 R/L: what drag_sphere's summarize fits to the paper's resolution
+    n = len([s for s in settings if s[2:] == (1.0, 0.05)])
     r["summary"] = {"boundary_correction": {"form": "v / v_inf = 1 - a R/L + b (R/L)^3", "a": 2.88, "b": 0.0,
-                                            "points": len(points)},
+                                            "points": n},
                     "first_reflection": {"form": "v / v_inf = s (1 - a R/L), s = R / R_h", "s": 1.0, "a": 2.88,
-                                         "points": len(points)}}
+                                         "points": n},
+                    "resolution": {"grid_um": 1.0, "dt_us": 0.05}}
     return r
 
 
