@@ -13,7 +13,7 @@ std::vector<KeySpec> membrane_parameters(const MembraneParams& d, const std::str
   const std::string from = " (Table A2, " + column + ")";
   return {
       number("k_s", "nN/um", d.k_s, "stretching" + from, 0, 1e6),
-      number("k_b", "1e-18 J", d.k_b, "bending" + from, 0, 1e6),
+      number("k_b", "nN um", d.k_b, "bending" + from, 0, 1e6),
       number("k_al", "nN/um", d.k_al, "local area" + from, 0, 1e6),
       number("k_ag", "nN/um", d.k_ag, "global area" + from, 0, 1e6),
       number("k_v", "nN/um^2", d.k_v, "volume" + from, 0, 1e6),

@@ -12,7 +12,7 @@ namespace cytosol::harness {
 namespace {
 
 // The relaxed seeding of the file, when it holds this r_h and phi; else a new one, saved.
-particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, double& d_min_um) {
+particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, particles::Overlap& overlap) {
   const double r_h = p.num("r_h_um"), phi = p.num("phi");
   const std::string file = p.str("seeding_file");
   if (!file.empty() && std::filesystem::exists(file)) {
@@ -21,7 +21,7 @@ particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, double& d_min
       throw BadInput("seeding_file " + file + " holds r_h_um = " + std::to_string(s.r_h_um) +
                      ", phi = " + std::to_string(s.phi) + "; the case asks for r_h_um = " +
                      std::to_string(r_h) + ", phi = " + std::to_string(phi));
-    d_min_um = particles::measure_overlap(s.box, s.x, r_h).d_min_um;
+    overlap = particles::measure_overlap(s.box, s.x, r_h);
     return s;
   }
   auto cs = confinement::seed_in_cell(mesh, phi, confinement::paper_cell_seeding(r_h),
@@ -29,7 +29,7 @@ particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, double& d_min
   if (cs.leaks > 0)
     throw BadInput("the seeding left " + std::to_string(cs.leaks) + " DPs outside the cell (phi " +
                    std::to_string(phi) + " is too dense for this mesh)");
-  d_min_um = particles::measure_overlap(cs.seeding.box, cs.seeding.x, r_h).d_min_um;
+  overlap = particles::measure_overlap(cs.seeding.box, cs.seeding.x, r_h);
   if (!file.empty()) write_seeding(file, cs.seeding);
   return cs.seeding;
 }
@@ -51,7 +51,7 @@ std::vector<KeySpec> cytosol_parameters() {
 Cytosol add_cytosol(Scene& scene, const Params& p, const Mesh& mesh, const Cell& cell,
                     const Vec3& centre_um) {
   Cytosol c;
-  const particles::Seeding seeding = cell_seeding(p, mesh, c.seed_d_min_um);
+  const particles::Seeding seeding = cell_seeding(p, mesh, c.seed);
   c.set = scene.world.points.size();
   scene.world.points.push_back(make_dp_set(confinement::place_in_cell(seeding, mesh, centre_um), p));
   auto dp = dp_particles(p);

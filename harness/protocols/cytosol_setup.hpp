@@ -11,6 +11,7 @@
 #include "harness/protocols/cell_setup.hpp"
 #include "solver/confinement/confinement_effect.hpp"
 #include "solver/mesh/mesh.hpp"
+#include "solver/particles/measures.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace cytosol::harness {
@@ -20,8 +21,8 @@ std::vector<KeySpec> cytosol_parameters();
 
 struct Cytosol {
   std::size_t set;
-  double gamma;          // DP-fluid friction, fg/us
-  double seed_d_min_um;  // closest DP pair after the seeding's relaxation
+  double gamma;             // DP-fluid friction, fg/us
+  particles::Overlap seed;  // the relaxed seeding's closest pair and pairs closer than 2 r_h
   const confinement::ConfinementEffect* confinement;
 };
 

@@ -12,6 +12,8 @@
 #include "harness/measure/steady_state.hpp"
 #include "harness/protocols/registry.hpp"
 #include "harness/protocols/tweezers_setup.hpp"
+#include "solver/mesh/measures.hpp"
+#include "solver/particles/measures.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace cytosol::harness {
@@ -62,9 +64,19 @@ PointOutcome run(const Params& p, Progress& progress) {
                                   p.integer("min_steps"), p.integer("max_steps"), progress,
                                   SteadyCheckpoint("stretch", series, load_series));
     const Diameters d = diameters(nodes);
+    // DPs pressing on the membrane show as a volume above the rest volume (the volume
+    // modulus balances their pressure) at nearly the rest area.
+    const AreaVolume av = area_and_volume(nodes.x, tw.mesh.triangles);
     stretch = {{"series", series()},        {"steps", ss.steps},   {"converged", ss.converged},
-               {"change_rel", ss.change_rel}, {"d_a_um", d.axial}, {"d_t_um", d.transversal}};
-    if (tw.dps) stretch["leaks"] = tw.dps->confinement->leaks(scene.world);
+               {"change_rel", ss.change_rel}, {"d_a_um", d.axial}, {"d_t_um", d.transversal},
+               {"volume_rel", av.volume_um3 / tw.cell.volume_um3},
+               {"area_rel", av.area_um2 / tw.cell.area_um2}};
+    if (tw.dps) {
+      const auto& dps = scene.world.points[tw.dps->set].x;
+      stretch["leaks"] = tw.dps->confinement->leaks(scene.world);
+      // Table 3's measure of a jammed cytosol, in the stretched cell.
+      stretch["pairs"] = particles::measure_overlap(scene.world.domain, dps, p.num("r_h_um")).n_pairs;
+    }
   }
 
   PointOutcome out;
@@ -108,13 +120,17 @@ PointOutcome run(const Params& p, Progress& progress) {
   }
   out.measured["d_a_um"] = stretch.at("d_a_um");
   out.measured["d_t_um"] = stretch.at("d_t_um");
+  out.measured["volume_rel"] = stretch.at("volume_rel");
+  out.measured["area_rel"] = stretch.at("area_rel");
   out.measured["stretch_converged"] = stretch.at("converged").get<bool>() ? 1.0 : 0.0;
   out.measured["stretch_change_rel"] = stretch.at("change_rel");
   out.measured["coupling_gamma_fg_us"] = tw.cell.gamma;
   out.measured["loaded_nodes_per_end"] = double(loaded_per_end);
   if (tw.dps) {
     out.measured["n_dps"] = double(scene.world.points[tw.dps->set].size());
-    out.measured["seed_d_min_um"] = tw.dps->seed_d_min_um;
+    out.measured["seed_d_min_um"] = tw.dps->seed.d_min_um;
+    out.measured["seed_pairs"] = double(tw.dps->seed.n_pairs);
+    out.measured["pairs_stretched"] = stretch.at("pairs");
     out.measured["dp_coupling_gamma_fg_us"] = tw.dps->gamma;
     out.measured["leaks_stretched"] = stretch.at("leaks");
   }
@@ -151,12 +167,16 @@ ProtocolSpec optical_tweezers_protocol() {
   s.measures = {
       {"d_a_um", "um", "axial diameter (extent along x) at equilibrium"},
       {"d_t_um", "um", "transversal diameter (extent along y) at equilibrium"},
+      {"volume_rel", "", "enclosed volume over the rest volume at the end of the stretch"},
+      {"area_rel", "", "surface area over the rest area at the end of the stretch"},
       {"stretch_converged", "", "1 when the diameters met the steady criterion"},
       {"stretch_change_rel", "", "relative change of d_a over the last probe"},
       {"coupling_gamma_fg_us", "nN s/m", "IB-DC friction per node"},
       {"loaded_nodes_per_end", "", "nodes sharing each end's force"},
       {"n_dps", "", "DPs in the cell (with particles)"},
       {"seed_d_min_um", "um", "closest DP pair of the relaxed seeding"},
+      {"seed_pairs", "", "DP pairs closer than 2 r_h in the relaxed seeding (Table 3's n_pairs)"},
+      {"pairs_stretched", "", "DP pairs closer than 2 r_h at the end of the stretch"},
       {"dp_coupling_gamma_fg_us", "nN s/m", "DP-fluid friction"},
       {"leaks_stretched", "", "DPs outside the cell at the end of the stretch"},
       {"leaks_released", "", "DPs outside the cell at the end of the release"},

@@ -9,20 +9,16 @@ from names import axis_label, number, settings
 from plotting import each_series, groups, palette, points_with
 from results import varying
 
-# The protocol's defaults, for results whose points do not carry the key.
-DEFAULTS = {"grid_um": 1.0, "dt_us": 0.05}
 
-
-def with_resolution(f):
-    """f with grid_um and dt_us filled in, and 'reference': the finest grid at its smallest time step.
-
-    drag_sphere's summary fits Figure 4's line to the same points; the coarse-grid and large-step points
-    of the full tier are judged against them (the paper's grid 1 µm and dt 0.05 µs)."""
+def with_resolution(result, f):
+    """f with 'reference': the points at the resolution (grid_um, dt_us) that drag_sphere's summary fits Figure 4's
+    line to, the finest grid at its smallest time step; the summary names it when the result holds several. The
+    coarse-grid and large-step points of the full tier are judged against them (the paper's grid 1 µm, dt 0.05 µs)."""
     f = f.copy()
-    for k, v in DEFAULTS.items():
-        f[k] = f[k].fillna(v) if k in f.columns else v
-    grid = f["grid_um"].min()
-    f["reference"] = (f["grid_um"] == grid) & (f["dt_us"] == f.loc[f["grid_um"] == grid, "dt_us"].min())
+    f["reference"] = True
+    # A point without the key counts as 0, as the summary counts it.
+    for k, v in result.data.get("summary", {}).get("resolution", {}).items():
+        f["reference"] &= (f[k].fillna(0.0) if k in f.columns else 0.0) == v
     return f
 
 
@@ -53,7 +49,7 @@ def against_reference(f):
                 "Stokes' sphere of radius R. Open markers: the full tier's coarser grids and larger time steps "
                 "(R = 3 µm), not fitted.")
 def boundary_effect(result, refs, fig):
-    f = with_resolution(points_with(result, "sphere_radius_um", "box_um", "boundary_effect_pct"))
+    f = with_resolution(result, points_with(result, "sphere_radius_um", "box_um", "boundary_effect_pct"))
     f["R_over_L"] = f["sphere_radius_um"] / f["box_um"]
     ax = fig.subplots()
     for label, g in groups(f[f["reference"]], ["sphere_radius_um"]):
@@ -86,7 +82,7 @@ def boundary_effect(result, refs, fig):
 @figure("stokes_drag_box_sweep", caption="Table 2 beside this run: terminal velocity and boundary effect per box "
                                          "(R = 3 µm, grid 1 µm, dt 0.05 µs), with each point's wall time.")
 def table2(result, refs, fig):
-    f = with_resolution(points_with(result, "sphere_radius_um", "box_um", "terminal_velocity_mm_s",
+    f = with_resolution(result, points_with(result, "sphere_radius_um", "box_um", "terminal_velocity_mm_s",
                                     "boundary_effect_pct"))
     f = f[(f["sphere_radius_um"] == 3.0) & f["reference"]].sort_values("box_um")
     boxes = sorted({int(k[0]) for k, _ in refs.find(r"table2\.v_term_mm_s\.L(\d+)")} | set(f["box_um"].astype(int)))
@@ -106,11 +102,10 @@ def table2(result, refs, fig):
                 "dashed: v_inf = F / (6 pi eta R) in an infinite domain.")
 def velocity(result, refs, fig):
     ax = fig.subplots()
-    f = with_resolution(points_with(result))
-    reference = f.loc[f["reference"], ["grid_um", "dt_us"]].iloc[0].tolist()
+    res = result.data.get("summary", {}).get("resolution", {})
     for _, p, t, v in each_series(result, "t_us", "v_mm_s"):
-        a = {**DEFAULTS, **p.get("parameters", {})}
-        if [a["grid_um"], a["dt_us"]] != reference:
+        a = p.get("parameters", {})
+        if any(a.get(k, 0.0) != x for k, x in res.items()):
             continue
         ax.plot(t, v, label=settings(a, [k for k in ("box_um", "sphere_radius_um") if k in varying(result)],
                                      pretty=True) or None)
@@ -125,7 +120,7 @@ def velocity(result, refs, fig):
                 "sphere and box at grid 1 µm, dt 0.05 µs (its wall time: the dotted line of the box's colour), "
                 "against wall time, one colour per box L; one core each where the case's notes say so.")
 def accuracy_cost(result, refs, fig):
-    f = with_resolution(points_with(result, "sphere_radius_um", "box_um", "terminal_velocity_mm_s"))
+    f = with_resolution(result, points_with(result, "sphere_radius_um", "box_um", "terminal_velocity_mm_s"))
     rows = against_reference(f)
     if rows.empty:
         return False
@@ -138,7 +133,7 @@ def accuracy_cost(result, refs, fig):
             ax.scatter(gr["wall_s"], gr["error_pct"].abs(), color=colour, s=26, label=label)
             ax.axvline(gr["wall_ref"].iloc[0], color=colour, ls=":", lw=1)
             for _, r in gr.iterrows():
-                ax.annotate(f"{number(r['grid_um'])} µm, {number(r['dt_us'])} µs", (r["wall_s"], abs(r["error_pct"])),
+                ax.annotate(resolution_label(r), (r["wall_s"], abs(r["error_pct"])),
                             fontsize=6, xytext=(3, 3), textcoords="offset points")
     ax.plot([], [], ":", color="grey", lw=1, label="grid 1 µm, dt 0.05 µs")
     tolerances = [c["rel"] for c in result.checks if c.get("rel") and str(c.get("detail", "")).startswith(
@@ -158,7 +153,7 @@ def accuracy_cost(result, refs, fig):
                 "MLUPS (node updates over the whole step's wall time) and v_term, with its error against grid 1 µm, "
                 "dt 0.05 µs at the same R and L where the result has that point.")
 def cost_table(result, refs, fig):
-    f = with_resolution(points_with(result, "sphere_radius_um", "box_um", "terminal_velocity_mm_s"))
+    f = with_resolution(result, points_with(result, "sphere_radius_um", "box_um", "terminal_velocity_mm_s"))
     if f["reference"].all():
         return False
     err = against_reference(f)["error_pct"]

@@ -8,7 +8,7 @@
 
 namespace cytosol {
 
-// Adds the forces (nN) on A, B, C, D of every edge to f; k_b in 1e-18 J.
+// Adds the forces (nN) on A, B, C, D of every edge to f; k_b in nN um.
 void add_bending_forces(const MembraneReference& ref, double k_b, std::span<const Vec3> x,
                         std::span<Vec3> f);
 

@@ -31,7 +31,7 @@ class MembraneModel {
   void add_forces(std::span<const Vec3> x, std::span<const Vec3> v, std::span<Vec3> f) const;
 
   // The terms that have one: stretching, bending, volume and the gradient form of local
-  // area (LocalAreaForm), 1e-18 J.
+  // area (LocalAreaForm), nN um (1e-15 J).
   double energy(std::span<const Vec3> x) const;
 
   MembraneDiagnostics diagnostics(std::span<const Vec3> x) const { return diagnose(ref_, x); }

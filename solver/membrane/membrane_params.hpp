@@ -1,6 +1,6 @@
 #pragma once
 // Coefficients of the OIF membrane (model-reference.md), simulation units
-// (um, us, fg: force nN, energy 1e-18 J). A term whose coefficient is 0 is skipped.
+// (um, us, 1e-15 kg: force nN, energy nN um = 1e-15 J). A term whose coefficient is 0 is skipped.
 namespace cytosol {
 
 // The local-area force. oif: ESPResSo's centroid form, the paper's (area_forces.hpp), not the
@@ -15,7 +15,7 @@ enum class LocalAreaForm { oif, gradient, hybrid };
 struct MembraneParams {
   double k_s = 0.0;     // neo-Hookean stretching, nN/um
   double k_slin = 0.0;  // linear stretching, nN/um
-  double k_b = 0.0;     // bending, 1e-18 J
+  double k_b = 0.0;     // bending, nN um
   double k_al = 0.0;    // local area, nN/um
   double k_ag = 0.0;    // global area, nN/um
   double k_v = 0.0;     // volume, nN/um^2

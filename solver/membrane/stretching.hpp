@@ -12,7 +12,7 @@ namespace cytosol {
 
 double oif_kappa(double lambda);
 
-// Energy of one bond (1e-18 J); the kappa integral by Gauss-Legendre quadrature.
+// Energy of one bond (nN um = 1e-15 J); the kappa integral by Gauss-Legendre quadrature.
 double stretching_bond_energy(double length_um, double r0_um, double k_s, double k_slin);
 
 // Adds the forces (nN) of every edge of the cell at positions x (um) to f.

@@ -16,7 +16,7 @@ namespace cytosol {
 void add_volume_forces(const MembraneReference& ref, double k_v, double volume_um3,
                        std::span<const Vec3> x, std::span<Vec3> f);
 
-// E_v = k_v (V - V0)^2 / (2 V0), 1e-18 J.
+// E_v = k_v (V - V0)^2 / (2 V0), nN um.
 double volume_energy(const MembraneReference& ref, double k_v, double volume_um3);
 
 }  // namespace cytosol
