@@ -15,11 +15,18 @@ def with_resolution(result, f):
     line to, the finest grid at its smallest time step; the summary names it when the result holds several. The
     coarse-grid and large-step points of the full tier are judged against them (the paper's grid 1 µm, dt 0.05 µs)."""
     f = f.copy()
-    f["reference"] = True
-    # A point without the key counts as 0, as the summary counts it.
-    for k, v in result.data.get("summary", {}).get("resolution", {}).items():
-        f["reference"] &= (f[k].fillna(0.0) if k in f.columns else 0.0) == v
+    f["reference"] = [at_resolution(result, row) for _, row in f.iterrows()]
     return f
+
+
+def at_resolution(result, parameters):
+    """Whether a point's parameters are at the summary's resolution; a missing key counts as 0, as the summary
+    counts it."""
+    for k, v in result.data.get("summary", {}).get("resolution", {}).items():
+        x = parameters.get(k)
+        if (0.0 if x is None or x != x else x) != v:  # x != x: a NaN from a data frame
+            return False
+    return True
 
 
 def resolution_label(row):
@@ -102,10 +109,9 @@ def table2(result, refs, fig):
                 "dashed: v_inf = F / (6 pi eta R) in an infinite domain.")
 def velocity(result, refs, fig):
     ax = fig.subplots()
-    res = result.data.get("summary", {}).get("resolution", {})
     for _, p, t, v in each_series(result, "t_us", "v_mm_s"):
         a = p.get("parameters", {})
-        if any(a.get(k, 0.0) != x for k, x in res.items()):
+        if not at_resolution(result, a):
             continue
         ax.plot(t, v, label=settings(a, [k for k in ("box_um", "sphere_radius_um") if k in varying(result)],
                                      pretty=True) or None)
