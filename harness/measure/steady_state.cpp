@@ -1,41 +1,53 @@
 #include "harness/measure/steady_state.hpp"
 
 #include <cmath>
+#include <vector>
 
 #include "harness/checkpoint.hpp"
 
 namespace cytosol::harness {
+namespace {
 
-SteadyState run_to_steady(Scene& scene, const std::function<double()>& probe, std::int64_t every,
-                          double rel_tol, std::int64_t min_steps, std::int64_t max_steps,
-                          Progress& progress, const SteadyCheckpoint& checkpoint) {
+double relative_change(double now, double then) {
+  return std::abs(now - then) / std::max(std::abs(now), 1e-300);
+}
+
+}  // namespace
+
+SteadyState run_to_steady(Scene& scene, const std::function<double()>& probe,
+                          const SteadyCriterion& c, Progress& progress,
+                          const SteadyCheckpoint& checkpoint) {
   SteadyState s;
-  progress.begin(max_steps);
+  progress.begin(c.max_steps);
   PointCheckpoint& cp = progress.checkpoint();
-  double previous = 0;
+  std::vector<double> values;  // the probe after 0, every, 2 every, ... steps
   const json resumed = checkpoint.stage.empty() ? json() : cp.resume(scene, checkpoint.stage);
   if (resumed.is_null()) {
-    previous = probe();
+    values.push_back(probe());
   } else {
     s.steps = resumed.at("steps").get<std::int64_t>();
-    previous = resumed.at("previous").get<double>();
+    resumed.at("values").get_to(values);
     s.change_rel = resumed.at("change_rel").get<double>();
+    s.halfway_rel = resumed.at("halfway_rel").get<double>();
     if (checkpoint.load) checkpoint.load(resumed.at("caller"));
   }
-  while (s.steps < max_steps) {
-    scene.run(every);
-    s.steps += every;
+  while (s.steps < c.max_steps) {
+    scene.run(c.every);
+    s.steps += c.every;
     progress.update(s.steps);
-    const double now = probe();
-    s.change_rel = std::abs(now - previous) / std::max(std::abs(now), 1e-300);
-    previous = now;
-    if (s.steps >= min_steps && s.change_rel <= rel_tol) {
+    values.push_back(probe());
+    const std::size_t last = values.size() - 1;
+    s.change_rel = relative_change(values[last], values[last - 1]);
+    s.halfway_rel = relative_change(values[last], values[last / 2]);
+    if (s.steps >= c.min_steps && s.change_rel <= c.rel_tol &&
+        (c.halfway_tol <= 0 || s.halfway_rel <= c.halfway_tol)) {
       s.converged = true;
       break;
     }
     if (!checkpoint.stage.empty())
       cp.boundary(scene, checkpoint.stage,
-                  {{"steps", s.steps}, {"previous", previous}, {"change_rel", s.change_rel},
+                  {{"steps", s.steps}, {"values", values}, {"change_rel", s.change_rel},
+                   {"halfway_rel", s.halfway_rel},
                    {"caller", checkpoint.save ? checkpoint.save() : json()}});
   }
   return s;

@@ -13,7 +13,20 @@ namespace cytosol::harness {
 struct SteadyState {
   std::int64_t steps = 0;
   bool converged = false;
-  double change_rel = 0;  // relative change of the probe over the last interval
+  double change_rel = 0;   // relative change of the probe over the last interval
+  double halfway_rel = 0;  // relative change since the probe nearest half the steps
+};
+
+// When a run counts as steady: the probe changed by at most rel_tol over the last
+// `every` steps, and by at most halfway_tol since half the steps run so far (0: no such
+// test), after at least min_steps and at most max_steps. The first test alone stops a
+// creep slower than `every` can show (a jammed cytosol: d_a rising 1e-4 per probe for
+// 50 ms); the second sees any time scale up to the run's own length.
+struct SteadyCriterion {
+  std::int64_t every;
+  double rel_tol;
+  double halfway_tol;
+  std::int64_t min_steps, max_steps;
 };
 
 // Opt-in in-point checkpointing of the loop (progress.checkpoint(), harness/checkpoint.hpp)
@@ -28,10 +41,9 @@ struct SteadyCheckpoint {
   std::function<void(const json&)> load;
 };
 
-// Steps in blocks of `every` until |probe - previous| <= rel_tol |probe|, at
-// least `min_steps` and at most `max_steps`.
-SteadyState run_to_steady(Scene& scene, const std::function<double()>& probe, std::int64_t every,
-                          double rel_tol, std::int64_t min_steps, std::int64_t max_steps,
-                          Progress& progress, const SteadyCheckpoint& checkpoint = SteadyCheckpoint());
+// Steps in blocks of `every` until the criterion holds.
+SteadyState run_to_steady(Scene& scene, const std::function<double()>& probe,
+                          const SteadyCriterion& criterion, Progress& progress,
+                          const SteadyCheckpoint& checkpoint = SteadyCheckpoint());
 
 }  // namespace cytosol::harness

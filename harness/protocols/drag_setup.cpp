@@ -122,8 +122,10 @@ EmptyBoxDrag drag_in_empty_box(const Params& p, Progress& progress) {
     return v;
   };
   const Vec3 x0 = node_centroid(nodes.x);
-  out.steady = run_to_steady(scene, probe, p.integer("check_every"), p.num("steady_tol"),
-                             p.integer("min_steps"), p.integer("max_steps"), progress);
+  out.steady = run_to_steady(scene, probe,
+                             {p.integer("check_every"), p.num("steady_tol"), 0.0,
+                              p.integer("min_steps"), p.integer("max_steps")},
+                             progress);
   out.v_term_um_us = mean_velocity_x(nodes);
   out.v_inf_um_us =
       stokes_velocity_um_us(p.num("force_nN"), p.num("viscosity_mPas"), p.num("sphere_radius_um"));

@@ -38,9 +38,10 @@ PointOutcome run(const Params& p, Progress& progress) {
   if (!fast.empty()) warn("mirrored_couette: " + fast);
 
   auto u_mid = [&] { return fluid.velocity(0, 0, mid).x(); };
-  const auto ss = run_to_steady(scene, u_mid, p.integer("check_every"), p.num("steady_tol"),
-                                p.integer("check_every"), p.integer("max_steps"), progress,
-                                SteadyCheckpoint("steady"));
+  const auto ss = run_to_steady(scene, u_mid,
+                                {p.integer("check_every"), p.num("steady_tol"), 0.0,
+                                 p.integer("check_every"), p.integer("max_steps")},
+                                progress, SteadyCheckpoint("steady"));
 
   const double u_mid_um_us = u.velocity_from_lattice(u_mid());
   PointOutcome out;

@@ -60,15 +60,18 @@ PointOutcome run(const Params& p, Progress& progress) {
   json stretch;
   PointCheckpoint& cp = progress.checkpoint();
   if (cp.pending_stage() != "release") {
-    const auto ss = run_to_steady(scene, probe, p.integer("check_every"), p.num("steady_tol"),
-                                  p.integer("min_steps"), p.integer("max_steps"), progress,
-                                  SteadyCheckpoint("stretch", series, load_series));
+    const SteadyCriterion steady{p.integer("check_every"), p.num("steady_tol"),
+                                 p.num("steady_halfway_tol"), p.integer("min_steps"),
+                                 p.integer("max_steps")};
+    const auto ss =
+        run_to_steady(scene, probe, steady, progress, SteadyCheckpoint("stretch", series, load_series));
     const Diameters d = diameters(nodes);
     // DPs pressing on the membrane show as a volume above the rest volume (the volume
     // modulus balances their pressure) at nearly the rest area.
     const AreaVolume av = area_and_volume(nodes.x, tw.mesh.triangles);
     stretch = {{"series", series()},        {"steps", ss.steps},   {"converged", ss.converged},
-               {"change_rel", ss.change_rel}, {"d_a_um", d.axial}, {"d_t_um", d.transversal},
+               {"change_rel", ss.change_rel}, {"halfway_rel", ss.halfway_rel},
+               {"d_a_um", d.axial},           {"d_t_um", d.transversal},
                {"volume_rel", av.volume_um3 / tw.cell.volume_um3},
                {"area_rel", av.area_um2 / tw.cell.area_um2}};
     if (tw.dps) {
@@ -124,6 +127,8 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["area_rel"] = stretch.at("area_rel");
   out.measured["stretch_converged"] = stretch.at("converged").get<bool>() ? 1.0 : 0.0;
   out.measured["stretch_change_rel"] = stretch.at("change_rel");
+  out.measured["stretch_halfway_rel"] = stretch.at("halfway_rel");
+  out.measured["stretch_ms"] = 1e-3 * scene.world.dt_us * stretch.at("steps").get<double>();
   out.measured["coupling_gamma_fg_us"] = tw.cell.gamma;
   out.measured["loaded_nodes_per_end"] = double(loaded_per_end);
   if (tw.dps) {
@@ -156,6 +161,10 @@ ProtocolSpec optical_tweezers_protocol() {
                                cytosol_parameters()), tweezers_parameters()), {
       integer("check_every", 2000, "steps between probes of the diameters", 1, 1e7),
       positive("steady_tol", "", 1e-4, "relative change of d_a per probe that counts as equilibrium", 1.0),
+      number("steady_halfway_tol", "", 0.01,
+             "relative change of d_a since half the stretch that counts as equilibrium too (a "
+             "creep slower than the probes: a jammed cytosol); 0: the per-probe test alone",
+             0.0, 1.0),
       integer("min_steps", 20000, "steps before the equilibrium test may stop the stretch", 0, 1e9),
       integer("max_steps", 400000, "the stretch stops here if not yet steady", 1, 1e10),
       number("release_us", "us", 0.0, "time followed after the release; 0: no release", 0.0, 1e8),
@@ -171,6 +180,8 @@ ProtocolSpec optical_tweezers_protocol() {
       {"area_rel", "", "surface area over the rest area at the end of the stretch"},
       {"stretch_converged", "", "1 when the diameters met the steady criterion"},
       {"stretch_change_rel", "", "relative change of d_a over the last probe"},
+      {"stretch_halfway_rel", "", "relative change of d_a since half the stretch"},
+      {"stretch_ms", "ms", "time under the load until the stretch stopped"},
       {"coupling_gamma_fg_us", "nN s/m", "IB-DC friction per node"},
       {"loaded_nodes_per_end", "", "nodes sharing each end's force"},
       {"n_dps", "", "DPs in the cell (with particles)"},
