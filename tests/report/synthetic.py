@@ -199,7 +199,8 @@ def rbc_stretching(tier="full"):
     for f in forces:
         key = f"tableA6.F{f:g}"
         d_a, d_t = ref(f"{key}.d_a_um") * 1.01, ref(f"{key}.d_t_um") * 0.99
-        points.append(point({"force_nN": f, "phi": 0.5}, {"d_a_um": d_a, "d_t_um": d_t},
+        converged = 1.0 if f < 0.15 else 0.0  # the largest forces stopped at max_steps, still moving
+        points.append(point({"force_nN": f, "phi": 0.5}, {"d_a_um": d_a, "d_t_um": d_t, "stretch_converged": converged},
                             effects=("fluid", "membrane", "particles", "coupling", "external"), wall_s=20.0))
     checks.append(check("d_a_um", points[-1]["measured"]["d_a_um"], bounds=[14.2, 14.25], at={"force_nN": 0.192},
                         unit="um", reference_name="text.stretch.F0.192.d_a_um",
