@@ -60,6 +60,7 @@ Cytosol add_cytosol(Scene& scene, const Params& p, const Mesh& mesh, const Cell&
   c.confinement = &scene.add(std::make_unique<confinement::ConfinementEffect>(
       c.set, cell.set, mesh, 1, confinement::inner_confinement(p.num("r_h_um"))));
   c.gamma = dp_coupling_gamma(p);
+  c.implicit = dp_coupling_implicit(p);
   return c;
 }
 

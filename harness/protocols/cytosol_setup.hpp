@@ -22,6 +22,7 @@ std::vector<KeySpec> cytosol_parameters();
 struct Cytosol {
   std::size_t set;
   double gamma;             // DP-fluid friction, fg/us
+  bool implicit;            // exchanged implicitly (dp_coupling_exchange)
   particles::Overlap seed;  // the relaxed seeding's closest pair and pairs closer than 2 r_h
   const confinement::ConfinementEffect* confinement;
 };

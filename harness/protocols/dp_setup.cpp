@@ -17,6 +17,9 @@ std::vector<KeySpec> dp_parameters(const DpDefaults& d) {
       choice("dp_coupling_rule", {"stokes", "fixed"}, d.coupling_rule,
              "DP-fluid friction: 6 pi eta r_h, or dp_coupling_fg_us"),
       positive("dp_coupling_fg_us", "nN s/m", d.coupling_fg_us, "DP-fluid friction when the rule is fixed", 1e6),
+      choice("dp_coupling_exchange", {"explicit", "implicit"}, "explicit",
+             "DP-fluid friction exchanged explicitly (bounded by the DPs per node, "
+             "solver/coupling/fluid_side_bound.hpp) or implicitly, stable at any friction"),
       integer("seed", 1, "seed of the random seeding", 0, 1e15),
   };
 }
@@ -41,5 +44,7 @@ double dp_coupling_gamma(const Params& p) {
              ? 6.0 * std::numbers::pi * p.num("viscosity_mPas") * p.num("r_h_um")
              : p.num("dp_coupling_fg_us");
 }
+
+bool dp_coupling_implicit(const Params& p) { return p.str("dp_coupling_exchange") == "implicit"; }
 
 }  // namespace cytosol::harness

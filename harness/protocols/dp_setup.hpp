@@ -21,7 +21,7 @@ struct DpDefaults {
 };
 
 // phi, r_h_um, gamma_dpd, conservative, conservative_without_dpd, dp_mass_fg,
-// dp_coupling_rule, dp_coupling_fg_us, seed.
+// dp_coupling_rule, dp_coupling_fg_us, dp_coupling_exchange, seed.
 std::vector<KeySpec> dp_parameters(const DpDefaults& defaults);
 
 // A point set "dps" at the seeded positions, at rest, with the case's DP mass.
@@ -33,5 +33,7 @@ particles::ParticleParams dp_particles(const Params& p);
 
 // DP-fluid friction, fg/us: Stokes' 6 pi eta r_h, or the case's fixed value.
 double dp_coupling_gamma(const Params& p);
+// Whether that friction is exchanged implicitly (solver/coupling/implicit_friction.hpp).
+bool dp_coupling_implicit(const Params& p);
 
 }  // namespace cytosol::harness

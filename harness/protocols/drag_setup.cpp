@@ -96,7 +96,7 @@ SphereInSuspension add_suspension_around_sphere(Scene& scene, DraggedSphere& d, 
   s.confinement = &scene.add(
       std::make_unique<confinement::ConfinementEffect>(s.dp_set, d.sphere.set, d.mesh, 1, outer));
   s.dp_gamma_fg_us = dp_coupling_gamma(p);
-  d.coupling->couple(s.dp_set, s.dp_gamma_fg_us);
+  d.coupling->couple(s.dp_set, s.dp_gamma_fg_us, dp_coupling_implicit(p));
   const double R = p.num("sphere_radius_um");
   s.phi = double(scene.world.points[s.dp_set].size()) * ball_volume_um3(r_h) /
           (scene.world.domain.volume_um3() - ball_volume_um3(R));

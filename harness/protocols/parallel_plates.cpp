@@ -57,7 +57,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   scene.add(std::make_unique<particles::ParticleEffect>(0, dp_particles(p)));
   auto& loads = scene.add(std::make_unique<PointLoads>());
   loads.add({0, forced, Vec3(sigma * W * W, 0, 0)});
-  scene.add(std::make_unique<FrictionCoupling>(fluid, u)).couple(0, gamma_c);
+  scene.add(std::make_unique<FrictionCoupling>(fluid, u)).couple(0, gamma_c, dp_coupling_implicit(p));
   scene.check_time_step();
 
   const auto warmup = p.integer("warmup_steps"), average = p.integer("average_steps"),

@@ -59,7 +59,7 @@ TweezersScene add_tweezers_scene(Scene& scene, const Params& p) {
   t.loads->add({t.cell.set, end_nodes(nodes, fraction, -1), Vec3(-F, 0, 0)});
   t.coupling = &scene.add(std::make_unique<FrictionCoupling>(*t.fluid, t.fluid_setup.units));
   t.coupling->couple(t.cell.set, t.cell.gamma);
-  if (t.dps) t.coupling->couple(t.dps->set, t.dps->gamma);
+  if (t.dps) t.coupling->couple(t.dps->set, t.dps->gamma, t.dps->implicit);
   return t;
 }
 

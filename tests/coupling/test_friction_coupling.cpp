@@ -14,7 +14,8 @@ struct CoupledBox {
   Fluid* fluid = nullptr;
   LatticeUnits units{1.0, 0.05, 1.0};
 
-  CoupledBox(int n, std::array<bool, 3> walls, std::size_t points, double gamma, unsigned seed) {
+  CoupledBox(int n, std::array<bool, 3> walls, std::size_t points, double gamma, unsigned seed,
+             bool implicit = false) {
     FluidParams fp;
     fp.n = {n, n, n};
     fp.tau = units.tau(1.2);
@@ -33,7 +34,7 @@ struct CoupledBox {
     p.f.assign(points, Vec3::Zero());
     scene.world.points.push_back(p);
     fluid = &scene.add(std::make_unique<FluidEffect>(make_fluid(fp))).fluid();
-    scene.add(std::make_unique<FrictionCoupling>(*fluid, units)).couple(0, gamma);
+    scene.add(std::make_unique<FrictionCoupling>(*fluid, units)).couple(0, gamma, implicit);
   }
   // Physical momentum (fg um/us) of fluid plus points.
   Vec3 momentum() const {
@@ -107,4 +108,27 @@ TEST(FrictionCoupling, RefusesADenseSetWhoseFluidNodesOvershoot) {
   EXPECT_NO_THROW(weak.scene.check_time_step());
   weak.scene.run(400);
   EXPECT_LT(weak.point_kinetic_energy(), e0);
+}
+
+TEST(FrictionCoupling, TheImplicitExchangeHoldsTheDenseSetTheExplicitOneCannot) {
+  // The set above at Stokes' friction for r_h = 0.2 um: no bound to refuse, damped, and
+  // the momentum exchange still exact.
+  CoupledBox dense(4, {false, false, false}, 15 * 64, 4.52, 2, true);
+  EXPECT_NO_THROW(dense.scene.check_time_step());
+  const double e0 = dense.point_kinetic_energy();
+  const Vec3 P0 = dense.momentum();
+  dense.scene.run(400);
+  EXPECT_NO_THROW(dense.scene.check_health());
+  EXPECT_LT(dense.point_kinetic_energy(), 1e-3 * e0);
+  EXPECT_LT((dense.momentum() - P0).norm(), 1e-10 * (1.0 + P0.norm()));
+}
+
+TEST(FrictionCoupling, TheImplicitExchangeOfASparseSetIsNearlyTheExplicitOne) {
+  // One point per 8 nodes at gamma dt / m = 0.05: lambda is small, gamma_eff within a few
+  // percent of gamma, and both relax a point to the fluid alike.
+  CoupledBox a(8, {false, false, false}, 64, 1.0, 9), b(8, {false, false, false}, 64, 1.0, 9, true);
+  a.scene.run(20), b.scene.run(20);
+  const auto& va = a.scene.world.points[0].v;
+  const auto& vb = b.scene.world.points[0].v;
+  for (std::size_t i = 0; i < va.size(); ++i) EXPECT_NEAR(vb[i].x(), va[i].x(), 0.05 * 0.01);
 }
