@@ -2,8 +2,9 @@
 // streamed velocity, apply the friction, spread the reaction), per point, for the
 // two kinds of point sets the cases couple: 1 to 1000 RBCs of 1002 nodes on a
 // 10 um grid, and DP suspensions at phi = 0.5, r_h = 0.5 um (about one DP per
-// lattice node) of 1e4 to 1e6 points. The fluid step between calls is not timed
-// (it only refreshes the populations the coupling reads).
+// lattice node) of 1e4 to 1e6 points, exchanged explicitly and implicitly (the node
+// load summed and read back, solver/coupling/implicit_friction.hpp). The fluid step
+// between calls is not timed (it only refreshes the populations the coupling reads).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -28,7 +29,7 @@ struct Coupled {
   std::unique_ptr<Fluid> fluid;
   std::unique_ptr<FrictionCoupling> coupling;
 
-  Coupled(double side_um, PointSet points) {
+  Coupled(double side_um, PointSet points, bool implicit = false) {
     const int n = static_cast<int>(std::ceil(side_um));
     world.domain = Domain{Vec3::Constant(n), {true, true, true}};
     std::mt19937 rng(3);
@@ -39,7 +40,7 @@ struct Coupled {
     p.n = {n, n, n};
     fluid = make_fluid(p);
     coupling = std::make_unique<FrictionCoupling>(*fluid, kUnits);
-    coupling->couple(0, 1.0);
+    coupling->couple(0, 1.0, implicit);
   }
 };
 
@@ -72,7 +73,7 @@ void BM_CouplingCells(benchmark::State& state) {
 }
 BENCHMARK(BM_CouplingCells)->RangeMultiplier(10)->Range(1, 1000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_CouplingSuspension(benchmark::State& state) {
+void BM_CouplingSuspension(benchmark::State& state, bool implicit) {
   constexpr double r_h = 0.5, phi = 0.5;
   const double side = std::cbrt(state.range(0) * 4.0 / 3.0 * std::numbers::pi * r_h * r_h * r_h / phi);
   PointSet dps;
@@ -80,10 +81,16 @@ void BM_CouplingSuspension(benchmark::State& state) {
   std::uniform_real_distribution<double> at(0.0, std::ceil(side));
   for (std::int64_t i = 0; i < state.range(0); ++i) dps.x.emplace_back(at(rng), at(rng), at(rng));
   dps.resize(dps.x.size());
-  Coupled c(side, std::move(dps));
+  Coupled c(side, std::move(dps), implicit);
   run(state, c);
 }
-BENCHMARK(BM_CouplingSuspension)
+BENCHMARK_CAPTURE(BM_CouplingSuspension, explicit, false)
+    ->RangeMultiplier(10)
+    ->Range(10000, 1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Complexity(benchmark::oN);
+BENCHMARK_CAPTURE(BM_CouplingSuspension, implicit, true)
     ->RangeMultiplier(10)
     ->Range(10000, 1000000)
     ->Unit(benchmark::kMillisecond)

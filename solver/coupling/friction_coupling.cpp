@@ -28,7 +28,8 @@ void FrictionCoupling::add_forces(World& w) {
   }
   if (implicit) {
     load_.clear(box_);
-    for (std::size_t s = 0; s < coupled_.size(); ++s) load_.add(box_, stencils_[s], coupled_[s].gamma);
+    for (std::size_t s = 0; s < coupled_.size(); ++s)
+      load_.add(box_, stencils_[s], coupled_[s].gamma, stencils_[s].size() >= threaded_points);
   }
   for (std::size_t s = 0; s < coupled_.size(); ++s) {
     const Coupled& c = coupled_[s];
@@ -37,8 +38,9 @@ void FrictionCoupling::add_forces(World& w) {
     const std::int64_t n = static_cast<std::int64_t>(p.size());
     u_lb_.resize(n);
     f_lb_.resize(n);
-    gamma_.assign(c.implicit ? n : 0, 0.0);
-    for (std::size_t k = 0; k < gamma_.size(); ++k)
+    gamma_.resize(c.implicit ? n : 0);
+#pragma omp parallel for schedule(static) if (n >= threaded_points)
+    for (std::int64_t k = 0; k < static_cast<std::int64_t>(gamma_.size()); ++k)
       gamma_[at.point(k)] = implicit_gamma(c.gamma, w.dt_us, p.mass_fg, load_.heaviest(box_, at.stencil(k)),
                                            units_.mass_fg());
     fluid_.interpolate_velocity(at, u_lb_);

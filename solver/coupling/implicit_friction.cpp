@@ -6,10 +6,11 @@ namespace cytosol {
 
 void NodeLoad::clear(const Box& box) { load_.assign(static_cast<std::size_t>(box.nodes()), 0.0); }
 
-void NodeLoad::add(const Box& box, const PointStencils& at, double gamma_fg_us) {
-  for (std::size_t k = 0; k < at.size(); ++k)
+void NodeLoad::add(const Box& box, const PointStencils& at, double gamma_fg_us, bool threads) {
+  at.for_each_by_slab(threads, [&](std::size_t k, std::size_t) {
     at.stencil(k).for_each_corner(
         [&](int i, int j, int l, double w) { load_[box.node(i, j, l)] += w * gamma_fg_us; });
+  });
 }
 
 double NodeLoad::heaviest(const Box& box, const PointStencil& s) const {

@@ -27,8 +27,9 @@ namespace cytosol {
 class NodeLoad {
  public:
   void clear(const Box& box);
-  // In the stencils' stored order on one thread: the sums come out the same every run.
-  void add(const Box& box, const PointStencils& at, double gamma_fg_us);
+  // Slab by slab as the fluid spreads (PointStencils::for_each_by_slab): the sums come
+  // out the same for any thread count.
+  void add(const Box& box, const PointStencils& at, double gamma_fg_us, bool threads);
   // The heaviest load among the nodes the stencil weighs (weight > 0).
   double heaviest(const Box& box, const PointStencil& s) const;
 

@@ -142,25 +142,18 @@ void LbFluid<T>::spread_force(const PointStencils& at, std::span<const Vec3> F) 
   // Few points (a sphere's 304 nodes) spread faster than threads fork.
   const bool threads = threaded() && at.size() >= 4096;
   const int ny = box_.n()[1];
-  for (int colour = 0; colour < PointStencils::colours; ++colour) {
-#pragma omp parallel for schedule(dynamic) if (threads)
-    for (int slab = 0; slab < at.slabs(); ++slab) {
-      if (at.colour(slab) != colour) continue;
-      const std::size_t end = at.slab_begin(slab + 1);
-      for (std::size_t k = at.slab_begin(slab); k < end; ++k) {
-        // F is in the caller's, often random, order: each point's 24 RMWs leave
-        // too few in flight to hide a miss on it, so fetch it ahead (measured
-        // 3x on a random suspension: bench_fluid BM_FluidPoints).
-        if (k + prefetch_ahead < end) __builtin_prefetch(&F[at.point(k + prefetch_ahead)]);
-        const Vec3& f = F[at.point(k)];
-        at.stencil(k).for_each_corner([&](int x, int y, int z, double weight) {
-          const std::int64_t node = box_.node(x, y, z);
-          for (int a = 0; a < 3; ++a) arrays_[force_array + a][node] += T(weight * f[a]);
-          row_forced_[y + ny * z] = 1;
-        });
-      }
-    }
-  }
+  at.for_each_by_slab(threads, [&](std::size_t k, std::size_t end) {
+    // F is in the caller's, often random, order: each point's 24 RMWs leave
+    // too few in flight to hide a miss on it, so fetch it ahead (measured
+    // 3x on a random suspension: bench_fluid BM_FluidPoints).
+    if (k + prefetch_ahead < end) __builtin_prefetch(&F[at.point(k + prefetch_ahead)]);
+    const Vec3& f = F[at.point(k)];
+    at.stencil(k).for_each_corner([&](int x, int y, int z, double weight) {
+      const std::int64_t node = box_.node(x, y, z);
+      for (int a = 0; a < 3; ++a) arrays_[force_array + a][node] += T(weight * f[a]);
+      row_forced_[y + ny * z] = 1;
+    });
+  });
 }
 
 template class LbFluid<double>;

@@ -68,6 +68,20 @@ class PointStencils {
   // The entries of a slab: slab_begin(slab) .. slab_begin(slab + 1), by row, each
   // row's in the caller's order.
   std::size_t slab_begin(int slab) const { return slab_begin_[slab]; }
+  // visit(k, end) for every entry k, end the end of its slab: a colour's slabs
+  // concurrently when `threads`, the colours one after the other, so that adding
+  // into the stencils' nodes needs no atomics and sums in one fixed order.
+  template <class Visit>
+  void for_each_by_slab(bool threads, Visit&& visit) const {
+    for (int c = 0; c < colours; ++c) {
+#pragma omp parallel for schedule(dynamic) if (threads)
+      for (int slab = 0; slab < slabs(); ++slab) {
+        if (colour(slab) != c) continue;
+        const std::size_t end = slab_begin(slab + 1);
+        for (std::size_t k = slab_begin(slab); k < end; ++k) visit(k, end);
+      }
+    }
+  }
 
  private:
   std::vector<PointStencil> by_point_, sorted_;

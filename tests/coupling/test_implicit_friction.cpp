@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "solver/coupling/implicit_friction.hpp"
 #include "solver/fluid/stencil.hpp"
@@ -44,7 +46,7 @@ TEST(NodeLoad, APointAtANodeCentreLoadsThatNodeAloneAndItsNeighboursSeeIt) {
   locate_points(box, std::vector<Vec3>{{1.5, 2.5, 3.5}, {1.5, 2.5, 3.5}, {1.5, 2.5, 3.5}}, at);
   NodeLoad load;
   load.clear(box);
-  load.add(box, at, 2.0);
+  load.add(box, at, 2.0, false);
   EXPECT_DOUBLE_EQ(load.heaviest(box, at.stencil(0)), 6.0);
   PointStencils between;
   locate_points(box, std::vector<Vec3>{{2.0, 2.5, 3.5}}, between);  // halfway to node (2, 2, 3)
@@ -52,4 +54,25 @@ TEST(NodeLoad, APointAtANodeCentreLoadsThatNodeAloneAndItsNeighboursSeeIt) {
   PointStencils far;
   locate_points(box, std::vector<Vec3>{{3.5, 0.5, 0.5}}, far);
   EXPECT_DOUBLE_EQ(load.heaviest(box, far.stencil(0)), 0.0);
+}
+
+TEST(NodeLoad, SumsTheSameOnThreadsAsOnOne) {
+  FluidParams fp;
+  fp.n = {8, 8, 8};
+  const Box box(fp);
+  std::vector<Vec3> x;
+  for (int i = 0; i < 6000; ++i)  // a deterministic scatter over the box
+    x.emplace_back(std::fmod(i * 0.618034, 8.0), std::fmod(i * 0.414214, 8.0), std::fmod(i * 0.732051, 8.0));
+  PointStencils at;
+  locate_points(box, x, at);
+  NodeLoad one, many;
+  one.clear(box), many.clear(box);
+  one.add(box, at, 4.52, false);
+  many.add(box, at, 4.52, true);
+  double total = 0;
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    EXPECT_EQ(one.heaviest(box, at.stencil(k)), many.heaviest(box, at.stencil(k)));
+    total = std::max(total, one.heaviest(box, at.stencil(k)));
+  }
+  EXPECT_GT(total, 6000 * 4.52 / 512);  // the mean load of a node
 }
