@@ -84,17 +84,11 @@ void BM_CouplingSuspension(benchmark::State& state, bool implicit) {
   Coupled c(side, std::move(dps), implicit);
   run(state, c);
 }
-BENCHMARK_CAPTURE(BM_CouplingSuspension, explicit, false)
-    ->RangeMultiplier(10)
-    ->Range(10000, 1000000)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->Complexity(benchmark::oN);
-BENCHMARK_CAPTURE(BM_CouplingSuspension, implicit, true)
-    ->RangeMultiplier(10)
-    ->Range(10000, 1000000)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->Complexity(benchmark::oN);
+void suspension_sizes(benchmark::internal::Benchmark* b) {
+  b->RangeMultiplier(10)->Range(10000, 1000000)->Unit(benchmark::kMillisecond);
+  b->UseRealTime()->Complexity(benchmark::oN);
+}
+BENCHMARK_CAPTURE(BM_CouplingSuspension, explicit, false)->Apply(suspension_sizes);
+BENCHMARK_CAPTURE(BM_CouplingSuspension, implicit, true)->Apply(suspension_sizes);
 
 }  // namespace
