@@ -161,7 +161,7 @@ ProtocolSpec optical_tweezers_protocol() {
                                cytosol_parameters()), tweezers_parameters()), {
       integer("check_every", 2000, "steps between probes of the diameters", 1, 1e7),
       positive("steady_tol", "", 1e-4, "relative change of d_a per probe that counts as equilibrium", 1.0),
-      number("steady_halfway_tol", "", 0.01,
+      number("steady_halfway_tol", "", 0.02,
              "relative change of d_a since half the stretch that counts as equilibrium too (a "
              "creep slower than the probes: a jammed cytosol); 0: the per-probe test alone",
              0.0, 1.0),
