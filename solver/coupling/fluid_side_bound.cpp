@@ -1,22 +1,26 @@
 #include "solver/coupling/fluid_side_bound.hpp"
 
-#include <algorithm>
 #include <limits>
 #include <vector>
 
+#include "solver/coupling/implicit_friction.hpp"
 #include "solver/fluid/stencil.hpp"
 
 namespace cytosol {
 
 double max_node_friction_fg_us(const Box& box, const Domain& domain, const LatticeUnits& units,
                                std::span<const FrictionSet> sets) {
-  std::vector<double> friction(static_cast<std::size_t>(box.nodes()), 0.0);
-  for (const FrictionSet& s : sets)
-    for (const Vec3& x : s.points->x) {
-      const Stencil st = trilinear_stencil(box, units.position_to_lattice(domain.fold(x)));
-      for (int c = 0; c < 8; ++c) friction[st.node[c]] += st.weight[c] * s.gamma_fg_us;
-    }
-  return friction.empty() ? 0.0 : *std::max_element(friction.begin(), friction.end());
+  NodeLoad load;  // the same sums the implicit exchange reads
+  load.clear(box);
+  std::vector<Vec3> x;
+  PointStencils at;
+  for (const FrictionSet& s : sets) {
+    x.clear();
+    for (const Vec3& xi : s.points->x) x.push_back(units.position_to_lattice(domain.fold(xi)));
+    locate_points(box, x, at);
+    load.add(box, at, s.gamma_fg_us, false);
+  }
+  return load.heaviest();
 }
 
 double fluid_side_dt_bound_us(const Box& box, const Domain& domain, const LatticeUnits& units,

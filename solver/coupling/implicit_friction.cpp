@@ -21,4 +21,8 @@ double NodeLoad::heaviest(const Box& box, const PointStencil& s) const {
   return k;
 }
 
+double NodeLoad::heaviest() const {
+  return load_.empty() ? 0.0 : *std::max_element(load_.begin(), load_.end());
+}
+
 }  // namespace cytosol

@@ -32,6 +32,8 @@ class NodeLoad {
   void add(const Box& box, const PointStencils& at, double gamma_fg_us, bool threads);
   // The heaviest load among the nodes the stencil weighs (weight > 0).
   double heaviest(const Box& box, const PointStencil& s) const;
+  // The heaviest load of any node (fluid_side_bound.hpp's explicit bound).
+  double heaviest() const;
 
  private:
   std::vector<double> load_;
