@@ -6,6 +6,7 @@
 // layers do; the paper's u_mid / h estimate is reported beside it
 // (harness/measure/couette.hpp).
 #include <cmath>
+#include <numeric>
 
 #include "harness/measure/block_mean.hpp"
 #include "harness/measure/couette.hpp"
@@ -100,6 +101,16 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["viscosity_mPas"] = eta;
   out.measured["viscosity_mPas_stderr"] = eta * sl_err / sl;
   out.measured["shear_rate_s"] = sl * 1e6;
+  // A suspension sheared from rest builds its structure over a strain of order
+  // 0.1-0.3 (milliseconds here), far slower than momentum crosses the channel:
+  // the averaged window must lie past that, and the two halves say whether it does.
+  const auto half = slope.begin() + static_cast<std::ptrdiff_t>(slope.size() / 2);
+  auto eta_over = [&](auto first, auto last) {
+    return couette_viscosity_from_slope(sigma, std::accumulate(first, last, 0.0) / double(last - first));
+  };
+  const double eta_first = eta_over(slope.begin(), half), eta_second = eta_over(half, slope.end());
+  out.measured["viscosity_drift_rel"] = (eta_second - eta_first) / eta;
+  out.measured["bulk_strain"] = sl * p.num("dt_us") * double(warmup + average);
   out.measured["relative_viscosity"] = eta / eta0;
   const double eta_uh = couette_viscosity(sigma, h, um, 2.0 * half_forced);
   out.measured["viscosity_uh_mPas"] = eta_uh;
@@ -139,6 +150,8 @@ ProtocolSpec parallel_plates_protocol() {
   s.measures = {
       {"viscosity_mPas", "mPa s", "sigma / (2 slope), slope of the bulk profile between the wall and forced layers, time-averaged"},
       {"shear_rate_s", "1/s", "that bulk slope"},
+      {"viscosity_drift_rel", "", "viscosity of the averaging window's second half minus its first half's, over the viscosity: the window is past the start-up when near 0"},
+      {"bulk_strain", "", "the bulk's shear strain over the whole run (shear rate times warmup and averaging time)"},
       {"relative_viscosity", "", "viscosity over the fluid's"},
       {"viscosity_uh_mPas", "mPa s", "sigma (h - t/4) / (2 u_mid), the paper's u / h with the fixed layers inside h"},
       {"shear_rate_uh_s", "1/s", "u_mid / h"},
