@@ -1,6 +1,7 @@
 #include "harness/measure/block_mean.hpp"
 
 #include <cmath>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -25,6 +26,13 @@ std::pair<double, double> block_mean(const std::vector<double>& x, int blocks) {
   m /= blocks;
   for (double b : means) v += (b - m) * (b - m);
   return {m, std::sqrt(v / (blocks - 1) / blocks)};
+}
+
+std::pair<double, double> half_means(const std::vector<double>& x) {
+  if (x.size() < 2) throw std::invalid_argument("half_means: fewer than 2 samples");
+  const auto half = x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2);
+  return {std::accumulate(x.begin(), half, 0.0) / double(half - x.begin()),
+          std::accumulate(half, x.end(), 0.0) / double(x.end() - half)};
 }
 
 }  // namespace cytosol::harness

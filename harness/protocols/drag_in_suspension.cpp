@@ -34,6 +34,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   const std::int64_t warmup = p.integer("warmup_steps"), average = p.integer("average_steps"),
                      every = p.integer("sample_every");
   progress.begin(warmup + average);
+  const double x_start_um = node_centroid(nodes.x).x();
   std::size_t leaks = dps.confinement->leaks(scene.world);
   std::vector<double> t_us, v_mm_s, v, shear;
   for (std::int64_t s = 0; s < warmup + average; s += every) {
@@ -47,6 +48,10 @@ PointOutcome run(const Params& p, Progress& progress) {
     shear.push_back(pole_shear_rate_per_us(*d.fluid, d.fluid_setup.units, node_centroid(nodes.x), R,
                                            p.num("pole_from_um"), p.num("pole_to_um")));
   }
+  // The sphere travels towards the +x wall; a velocity still falling over the window
+  // (the suspension's start-up, or DPs jamming ahead of the pole) is not terminal.
+  const auto [v_first, v_second] = half_means(v);
+  const double x_end_um = node_centroid(nodes.x).x();
   const int blocks = p.integer("blocks");
   const auto [v_mean, v_err] = block_mean(v, blocks);
   const auto [shear_mean, shear_err] = block_mean(shear, blocks);
@@ -66,6 +71,9 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["viscosity_uncorrected_mPas"] = stokes_viscosity_mPas(F, R, v_mean);
   out.measured["velocity_mm_s"] = v_mean * 1e3;
   out.measured["velocity_corrected_mm_s"] = v_corr * 1e3;
+  out.measured["velocity_drift_rel"] = (v_second - v_first) / v_mean;
+  out.measured["travel_um"] = x_end_um - x_start_um;
+  out.measured["pole_to_wall_um"] = L - R - x_end_um;
   out.measured["empty_box_velocity_mm_s"] = empty.v_term_um_us * 1e3;
   out.measured["empty_box_converged"] = empty.steady.converged ? 1.0 : 0.0;
   out.measured["velocity_ratio"] = velocity_ratio(correction, R / L);
@@ -116,6 +124,9 @@ ProtocolSpec drag_in_suspension_protocol() {
       {"viscosity_uncorrected_mPas", "mPa s", "F / (6 pi R v), the box's walls not corrected for"},
       {"velocity_mm_s", "mm/s", "sphere velocity along the force, mean over the averaging"},
       {"velocity_corrected_mm_s", "mm/s", "that velocity over the empty box's v_term / v_inf"},
+      {"velocity_drift_rel", "", "mean velocity of the averaging window's second half minus its first half's, over the mean: near 0 when terminal"},
+      {"travel_um", "um", "the sphere centroid's travel along the force over the run in the suspension"},
+      {"pole_to_wall_um", "um", "gap from the sphere's front pole to the +x wall at the end"},
       {"empty_box_velocity_mm_s", "mm/s", "terminal velocity in the same box without DPs"},
       {"empty_box_converged", "", "1 when the empty box met the terminal-velocity criterion"},
       {"velocity_ratio", "", "the empty box's v_term / v_inf: the boundary correction at R/L"},

@@ -6,7 +6,6 @@
 // layers do; the paper's u_mid / h estimate is reported beside it
 // (harness/measure/couette.hpp).
 #include <cmath>
-#include <numeric>
 
 #include "harness/measure/block_mean.hpp"
 #include "harness/measure/couette.hpp"
@@ -104,12 +103,9 @@ PointOutcome run(const Params& p, Progress& progress) {
   // A suspension sheared from rest builds its structure over a strain of order
   // 0.1-0.3 (milliseconds here), far slower than momentum crosses the channel:
   // the averaged window must lie past that, and the two halves say whether it does.
-  const auto half = slope.begin() + static_cast<std::ptrdiff_t>(slope.size() / 2);
-  auto eta_over = [&](auto first, auto last) {
-    return couette_viscosity_from_slope(sigma, std::accumulate(first, last, 0.0) / double(last - first));
-  };
-  const double eta_first = eta_over(slope.begin(), half), eta_second = eta_over(half, slope.end());
-  out.measured["viscosity_drift_rel"] = (eta_second - eta_first) / eta;
+  const auto [slope_first, slope_second] = half_means(slope);
+  out.measured["viscosity_drift_rel"] =
+      (couette_viscosity_from_slope(sigma, slope_second) - couette_viscosity_from_slope(sigma, slope_first)) / eta;
   out.measured["bulk_strain"] = sl * p.num("dt_us") * double(warmup + average);
   out.measured["relative_viscosity"] = eta / eta0;
   const double eta_uh = couette_viscosity(sigma, h, um, 2.0 * half_forced);
