@@ -1,7 +1,8 @@
-// One lattice step (fused stream-collide, forcing, fields) against the memory
+// One lattice step (fused stream-collide with forcing) against the memory
 // roofline: MLUPS, effective GB/s at 19 populations read and written per node
 // (304 B in double, 152 in float), and that as a fraction of STREAM triad
-// measured in the same process.
+// measured in the same process. The populations are all the sweep moves in an
+// unforced box: the fields are computed when read (lb_fields.cpp).
 #include <benchmark/benchmark.h>
 
 #include <chrono>

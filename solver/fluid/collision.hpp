@@ -32,8 +32,6 @@ struct NodeSpan {
   T* pop[d3q19::Q];
   T shift[d3q19::Q];
   const T* force[3];  // force density per node, added to the body force
-  T* rho;             // macroscopic outputs
-  T* u[3];
   int count;
 };
 
@@ -70,10 +68,6 @@ inline void collide_run(const NodeSpan<T>& s, const Relaxation<T>& r) {
   const T* fx = s.force[0];
   const T* fy = s.force[1];
   const T* fz = s.force[2];
-  T* rho_out = s.rho;
-  T* ux_out = s.u[0];
-  T* uy_out = s.u[1];
-  T* uz_out = s.u[2];
   const T we = r.omega_even, wo = r.omega_odd;
   const T ge = T(1) - we / T(2), go = T(1) - wo / T(2);
 
@@ -100,10 +94,6 @@ inline void collide_run(const NodeSpan<T>& s, const Relaxation<T>& r) {
     const T uz = (jz + T(0.5) * Fz) * inv_rho;
     const T usq = ux * ux + uy * uy + uz * uz;
     const T uF = ux * Fx + uy * Fy + uz * Fz;
-    rho_out[i] = rho;
-    ux_out[i] = ux;
-    uy_out[i] = uy;
-    uz_out[i] = uz;
 
     const T feq0 = T(w[0]) * (drho - T(1.5) * rho * usq);
     const T rest = f[0] - we * (f[0] - feq0) - ge * T(w[0]) * T(3) * uF;

@@ -5,13 +5,14 @@
 //
 // The contract the rest of the solver relies on (implementation in this folder):
 //  - step(): one fused stream-collide with Guo forcing, using the body force
-//    density plus the force field accumulated since the previous step, which it
-//    then clears. It also refreshes the macroscopic fields rho and u, where
-//    u = (sum_i c_i f_i + F/2) / rho (the half-force correction).
+//    density plus the force field accumulated since the previous step; the
+//    next add_force() or spread_force() starts a new field from zero.
 //  - the fields read by velocity(), mean_velocity(), density() and the totals are
-//    those of the last step() (or of the initial condition). step() computes them
-//    from the populations it collides, so after step n they describe time n - 1
-//    with the force of step n.
+//    those of the last step()'s collision (or of the initial condition), with
+//    u = (sum_i c_i f_i + F/2) / rho (the half-force correction): after step n
+//    they describe time n - 1 with the force of step n. They are computed when
+//    read, from the populations and the force that step used, so forces added
+//    or a body force set since then do not change them.
 //  - interpolate_velocity() instead reads j / rho of the populations the next
 //    step() will collide (streamed, no half-force term), which keeps the friction
 //    coupling stable (lb_streamed_velocity.cpp).
@@ -89,7 +90,8 @@ class Fluid {
   virtual Vec3 total_momentum() const = 0;
   // Sets every node to the equilibrium of (rho, u).
   virtual void initialise(double rho, const Vec3& u) = 0;
-  // Sets one node to the equilibrium of (rho, u): an initial condition node by node.
+  // Sets one node to the equilibrium of (rho, u): an initial condition node by node,
+  // before the first step (the fields then read every node's own populations).
   virtual void initialise_node(int i, int j, int k, double rho, const Vec3& u) = 0;
   // Empty when healthy, else what is wrong (non-finite populations, Mach number).
   virtual std::string health() const = 0;

@@ -1,4 +1,4 @@
-// Conservation sums, profiles and the health watchdog, all over the fields of the last step.
+// The health watchdog, over the populations and the fields of the last step.
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -13,62 +13,16 @@ constexpr double max_mach = 0.3;
 }  // namespace
 
 template <class T>
-double LbFluid<T>::total_mass() const {
-  const T* rho = arrays_[rho_array];
-  double sum = 0;
-#pragma omp parallel for schedule(static) if (threaded()) reduction(+ : sum)
-  for (std::int64_t n = 0; n < box_.nodes(); ++n) sum += rho[n];
-  return sum;
-}
-
-template <class T>
-Vec3 LbFluid<T>::total_momentum() const {
-  const T* rho = arrays_[rho_array];
-  const T *ux = arrays_[u_array], *uy = arrays_[u_array + 1], *uz = arrays_[u_array + 2];
-  double jx = 0, jy = 0, jz = 0;
-#pragma omp parallel for schedule(static) if (threaded()) reduction(+ : jx, jy, jz)
-  for (std::int64_t n = 0; n < box_.nodes(); ++n) {
-    jx += double(rho[n]) * ux[n];
-    jy += double(rho[n]) * uy[n];
-    jz += double(rho[n]) * uz[n];
-  }
-  return {jx, jy, jz};
-}
-
-template <class T>
-Vec3 LbFluid<T>::mean_velocity(int axis, int index) const {
-  const auto& n = box_.n();
-  if (axis < 0 || axis > 2 || index < 0 || index >= n[axis]) {
-    std::ostringstream msg;
-    msg << "fluid: no plane " << index << " normal to axis " << axis;
-    throw std::out_of_range(msg.str());
-  }
-  const int a = (axis + 1) % 3, b = (axis + 2) % 3;
-  Vec3 sum = Vec3::Zero();
-  int at[3];
-  at[axis] = index;
-  for (at[b] = 0; at[b] < n[b]; ++at[b])
-    for (at[a] = 0; at[a] < n[a]; ++at[a]) {
-      const std::int64_t node = box_.node(at[0], at[1], at[2]);
-      for (int d = 0; d < 3; ++d) sum[d] += arrays_[u_array + d][node];
-    }
-  return sum / (double(n[a]) * n[b]);
-}
-
-template <class T>
-typename LbFluid<T>::Fault LbFluid<T>::fault(std::int64_t node) const {
+typename LbFluid<T>::Fault LbFluid<T>::fault(std::int64_t node, double rho, const Vec3& u) const {
   const std::int64_t site = box_.site_of(node);
   for (int q = 0; q < d3q19::Q; ++q)
     if (!std::isfinite(population(q)[site])) return Fault::population;
-  const T rho = arrays_[rho_array][node];
   if (!(std::isfinite(rho) && rho > 0)) return Fault::density;
-  double u2 = 0;
-  for (int a = 0; a < 3; ++a) u2 += double(arrays_[u_array + a][node]) * arrays_[u_array + a][node];
-  return u2 <= max_mach * max_mach * d3q19::cs2 ? Fault::none : Fault::mach;
+  return u.squaredNorm() <= max_mach * max_mach * d3q19::cs2 ? Fault::none : Fault::mach;
 }
 
 template <class T>
-std::string LbFluid<T>::describe(Fault what, std::int64_t node) const {
+std::string LbFluid<T>::describe(Fault what, std::int64_t node, const NodeFields& at) const {
   std::ostringstream msg;
   msg.precision(6);
   msg << "fluid: ";
@@ -77,12 +31,10 @@ std::string LbFluid<T>::describe(Fault what, std::int64_t node) const {
     while (std::isfinite(population_value(q, node))) ++q;
     msg << "non-finite population f_" << q << " = " << population_value(q, node);
   } else if (what == Fault::density) {
-    msg << "density rho = " << arrays_[rho_array][node] << " is not positive and finite";
+    msg << "density rho = " << at.rho << " is not positive and finite";
   } else {
-    double u2 = 0;
-    for (int a = 0; a < 3; ++a)
-      u2 += double(arrays_[u_array + a][node]) * arrays_[u_array + a][node];
-    msg << "Mach number |u|/cs = " << std::sqrt(u2 / d3q19::cs2) << " above " << max_mach;
+    msg << "Mach number |u|/cs = " << std::sqrt(at.u.squaredNorm() / d3q19::cs2) << " above "
+        << max_mach;
   }
   const auto& n = box_.n();
   msg << " at node (" << node % n[0] << ", " << node / n[0] % n[1] << ", "
@@ -92,20 +44,31 @@ std::string LbFluid<T>::describe(Fault what, std::int64_t node) const {
 
 template <class T>
 std::string LbFluid<T>::health() const {
+  const int nx = box_.n()[0];
   std::int64_t first = std::numeric_limits<std::int64_t>::max();
-#pragma omp parallel for schedule(static) if (threaded()) reduction(min : first)
-  for (std::int64_t n = 0; n < box_.nodes(); ++n)
-    if (n < first && fault(n) != Fault::none) first = n;
+#pragma omp parallel if (threaded()) reduction(min : first)
+  {
+    RowFields b(nx);
+#pragma omp for schedule(static)
+    for (int row = 0; row < box_.rows(); ++row) {
+      if (box_.row_start(row) >= first) continue;
+      row_fields(row, b);
+      for (int x = 0; x < nx; ++x) {
+        const Vec3 u(b.ux[x], b.uy[x], b.uz[x]);
+        if (fault(box_.row_start(row) + x, b.rho[x], u) != Fault::none) {
+          first = box_.row_start(row) + x;
+          break;
+        }
+      }
+    }
+  }
   if (first == std::numeric_limits<std::int64_t>::max()) return {};
-  return describe(fault(first), first);
+  const int x = int(first % nx), y = int(first / nx % box_.n()[1]),
+            z = int(first / (std::int64_t{nx} * box_.n()[1]));
+  const NodeFields at = fields(x, y, z);
+  return describe(fault(first, at.rho, at.u), first, at);
 }
 
-template double LbFluid<double>::total_mass() const;
-template double LbFluid<float>::total_mass() const;
-template Vec3 LbFluid<double>::total_momentum() const;
-template Vec3 LbFluid<float>::total_momentum() const;
-template Vec3 LbFluid<double>::mean_velocity(int, int) const;
-template Vec3 LbFluid<float>::mean_velocity(int, int) const;
 template std::string LbFluid<double>::health() const;
 template std::string LbFluid<float>::health() const;
 

@@ -25,14 +25,15 @@ LbFluid<T>::LbFluid(const FluidParams& p)
       rates_(relaxation<T>(p)),
       populations_(d3q19::Q, box_.sites()),
       arrays_(arrays, box_.nodes()),
-      row_forced_(box_.rows(), 0),
+      row_forced_{std::vector<std::uint8_t>(box_.rows(), 0),
+                  std::vector<std::uint8_t>(box_.rows(), 0)},
       zero_row_(p.n[0], T(0)) {
   // First touch: the rows' pages land on the threads that sweep them (same schedule).
   // Ghost sites too (a sweep fills them before use), so a checkpoint never holds
   // uninitialised memory.
 #pragma omp parallel for schedule(static) if (threaded())
   for (int row = 0; row < box_.rows(); ++row) {
-    for (int a = force_array; a < arrays; ++a)
+    for (int a = 0; a < arrays; ++a)
       for (std::int64_t n = box_.row_start(row); n < box_.row_start(row + 1); ++n)
         arrays_[a][n] = 0;
     for (int q = 0; q < d3q19::Q; ++q)
@@ -47,8 +48,6 @@ void LbFluid<T>::set_equilibrium(std::int64_t node, double rho, const Vec3& u) {
   const std::int64_t site = box_.site_of(node);
   for (int q = 0; q < d3q19::Q; ++q)
     population(slot(q))[site] = T(equilibrium_deviation(q, rho, u[0], u[1], u[2]));
-  arrays_[rho_array][node] = T(rho);
-  for (int a = 0; a < 3; ++a) arrays_[u_array + a][node] = T(u[a]);
 }
 
 template <class T>
@@ -57,12 +56,14 @@ void LbFluid<T>::initialise(double rho, const Vec3& u) {
   for (int row = 0; row < box_.rows(); ++row)
     for (std::int64_t n = box_.row_start(row); n < box_.row_start(row + 1); ++n)
       set_equilibrium(n, rho, u);
+  fields_initial_ = true;
   streamed_field_valid_ = false;
 }
 
 template <class T>
 void LbFluid<T>::initialise_node(int i, int j, int k, double rho, const Vec3& u) {
   set_equilibrium(checked_node(i, j, k), rho, u);
+  fields_initial_ = true;
   streamed_field_valid_ = false;
 }
 
@@ -86,19 +87,8 @@ void LbFluid<T>::set_body_force(const Vec3& f) {
 template <class T>
 void LbFluid<T>::add_force(int i, int j, int k, const Vec3& f) {
   const std::int64_t node = checked_node(i, j, k);
-  for (int a = 0; a < 3; ++a) arrays_[force_array + a][node] += T(f[a]);
-  row_forced_[node / box_.n()[0]] = 1;
-}
-
-template <class T>
-double LbFluid<T>::density(int i, int j, int k) const {
-  return arrays_[rho_array][checked_node(i, j, k)];
-}
-
-template <class T>
-Vec3 LbFluid<T>::velocity(int i, int j, int k) const {
-  const std::int64_t node = checked_node(i, j, k);
-  return {arrays_[u_array][node], arrays_[u_array + 1][node], arrays_[u_array + 2][node]};
+  for (int a = 0; a < 3; ++a) force(force_set_, a)[node] += T(f[a]);
+  row_forced_[force_set_][node / box_.n()[0]] = 1;
 }
 
 namespace {
@@ -119,7 +109,7 @@ void LbFluid<T>::interpolate_velocity(const PointStencils& at, std::span<Vec3> u
   const double* field[3] = {nullptr, nullptr, nullptr};
   if (many_points)
     for (int a = 0; a < 3; ++a) field[a] = streamed_velocity_field(a);
-  // In slab order, which walks the lattice in memory order.
+      // In slab order, which walks the lattice in memory order.
 #pragma omp parallel for schedule(static) if (many_points && threaded())
   for (std::size_t k = 0; k < at.size(); ++k) {
     Vec3 sum = Vec3::Zero();
@@ -150,8 +140,8 @@ void LbFluid<T>::spread_force(const PointStencils& at, std::span<const Vec3> F) 
     const Vec3& f = F[at.point(k)];
     at.stencil(k).for_each_corner([&](int x, int y, int z, double weight) {
       const std::int64_t node = box_.node(x, y, z);
-      for (int a = 0; a < 3; ++a) arrays_[force_array + a][node] += T(weight * f[a]);
-      row_forced_[y + ny * z] = 1;
+      for (int a = 0; a < 3; ++a) force(force_set_, a)[node] += T(weight * f[a]);
+      row_forced_[force_set_][y + ny * z] = 1;
     });
   });
 }

@@ -19,6 +19,12 @@
 //
 // The populations are stored as f_q - w_q (deviation from rest), which keeps
 // float storage accurate to ~1e-7 in the deviation rather than in f itself.
+//
+// The sweep stores no macroscopic fields: rho and u of the last collision follow
+// from the populations it wrote, whose momentum is j + F, and the force F it used,
+// so u = (sum c f* - F/2) / rho (lb_fields.cpp). That keeps the sweep's traffic at
+// the populations alone. The force arrays come in two sets: one gathers the
+// coming step's force while the other keeps the last step's for the fields.
 #include <cstdint>
 #include <vector>
 
@@ -57,8 +63,11 @@ class LbFluid final : public Fluid {
   void load(std::istream& in) override;
 
  private:
-  // Array numbers in the per-node storage (the populations are per site).
-  static constexpr int rho_array = 0, u_array = 1, force_array = 4, arrays = 7;
+  // Per-node storage (the populations are per site): two sets of force arrays.
+  static constexpr int arrays = 6;
+  T* force(int set, int axis) { return arrays_[3 * set + axis]; }
+  const T* force(int set, int axis) const { return arrays_[3 * set + axis]; }
+  int last_set() const { return 1 - force_set_; }
 
   // Small lattices sweep on one thread: forking would cost more than the sweep.
   bool threaded() const { return box_.nodes() >= 4096; }
@@ -67,18 +76,25 @@ class LbFluid final : public Fluid {
   // Slot holding population q of a node between sweeps.
   int slot(int q) const { return odd_next_ ? d3q19::opposite(q) : q; }
   void set_equilibrium(std::int64_t node, double rho, const Vec3& u);
-  // Where the next sweep reads population q of row (y, z): slot, site of its
-  // first node (later nodes follow), and moving-wall term. The end nodes' x-links
-  // are extrapolated into the ghost sites (see sweep_row).
+  // Where a sweep of parity `odd` reads population q of row (y, z): slot, site of
+  // its first node (later nodes follow), and moving-wall term. The end nodes'
+  // x-links are extrapolated into the ghost sites (see sweep_row). The same
+  // location receives the post-collision population opposite(q), plus the term.
   struct RunLinks {
     int slot[d3q19::Q];
     std::int64_t site[d3q19::Q];
     double shift[d3q19::Q];
   };
-  RunLinks run_links(int y, int z) const;
+  RunLinks run_links(int y, int z, bool odd) const;
+  // The true link of one node, also at the row's ends: the location and term.
+  struct Linked {
+    const T* at;
+    double shift;
+  };
+  Linked linked(int x, int y, int z, int q, bool odd) const;
   NodeSpan<T> row_span(int y, int z);
   void sweep_row(int row);
-  void clear_force(int row);
+  void clear_force(int set, int row);
   std::int64_t checked_node(int i, int j, int k) const;
   double population_value(int q, std::int64_t node) const {
     return population(slot(q))[box_.site_of(node)];
@@ -86,21 +102,38 @@ class LbFluid final : public Fluid {
   // Velocity j / rho of the populations the next sweep will collide at a node
   // (streamed, before any force of the coming step): what the coupling reads.
   Vec3 streamed_velocity(int x, int y, int z) const;
+  // rho and u of the last collision (or of the initial condition) at a node, and
+  // for the nodes of a whole row (lb_fields.cpp).
+  struct NodeFields {
+    double rho;
+    Vec3 u;
+  };
+  NodeFields fields(int x, int y, int z) const;
+  struct RowFields {
+    explicit RowFields(int nx) : rho(nx), ux(nx), uy(nx), uz(nx) {}
+    std::vector<double> rho, ux, uy, uz;
+  };
+  void row_fields(int row, RowFields& out) const;
   // The same for every node, kept until the populations change (when many points ask).
   const double* streamed_velocity_field(int axis) const;
   // What is wrong at a node, checked cheaply; described in words by describe().
   enum class Fault { none, population, density, mach };
-  Fault fault(std::int64_t node) const;
-  std::string describe(Fault fault, std::int64_t node) const;
+  Fault fault(std::int64_t node, double rho, const Vec3& u) const;
+  std::string describe(Fault fault, std::int64_t node, const NodeFields& at) const;
 
   FluidParams params_;
   Box box_;
   Relaxation<T> rates_;
-  NodeArrays<T> populations_;                   // deviations f_q - w_q, by site
-  NodeArrays<T> arrays_;                        // fields and forces, by node
-  std::vector<std::uint8_t> row_forced_;        // rows whose force array holds something
-  std::vector<T> zero_row_;                     // the force of a row with none
-  bool odd_next_ = false;                       // the next sweep is the odd (streaming) one
+  NodeArrays<T> populations_;                // deviations f_q - w_q, by site
+  NodeArrays<T> arrays_;                     // the two force sets, by node
+  int force_set_ = 0;                        // the set gathering the coming step's force
+  std::vector<std::uint8_t> row_forced_[2];  // by set: rows whose force holds something
+  std::vector<T> zero_row_;                  // the force of a row with none
+  T last_body_[3] = {0, 0, 0};               // the body force of the last step
+  bool odd_next_ = false;                    // the next sweep is the odd (streaming) one
+  // No step since initialise(): each node's populations sit in its own slots
+  // (slot(q)) and no force has acted.
+  bool fields_initial_ = true;
   mutable std::vector<double> streamed_field_;  // by axis, then node
   mutable bool streamed_field_valid_ = false;
 };

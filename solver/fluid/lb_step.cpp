@@ -19,11 +19,11 @@ struct EndLink {
 }  // namespace
 
 template <class T>
-typename LbFluid<T>::RunLinks LbFluid<T>::run_links(int y, int z) const {
+typename LbFluid<T>::RunLinks LbFluid<T>::run_links(int y, int z, bool odd) const {
   RunLinks r;
   const std::int64_t site = box_.site(0, y, z);
   for (int q = 0; q < d3q19::Q; ++q) {
-    if (!odd_next_) {
+    if (!odd) {
       r.slot[q] = q;
       r.site[q] = site;
       r.shift[q] = 0;
@@ -41,18 +41,14 @@ typename LbFluid<T>::RunLinks LbFluid<T>::run_links(int y, int z) const {
 template <class T>
 NodeSpan<T> LbFluid<T>::row_span(int y, int z) {
   NodeSpan<T> s;
-  const RunLinks links = run_links(y, z);
+  const RunLinks links = run_links(y, z, odd_next_);
   for (int q = 0; q < d3q19::Q; ++q) {
     s.pop[q] = population(links.slot[q]) + links.site[q];
     s.shift[q] = T(links.shift[q]);
   }
   const std::int64_t node = box_.node(0, y, z);
-  const bool forced = row_forced_[node / box_.n()[0]] != 0;
-  for (int a = 0; a < 3; ++a) {
-    s.force[a] = forced ? arrays_[force_array + a] + node : zero_row_.data();
-    s.u[a] = arrays_[u_array + a] + node;
-  }
-  s.rho = arrays_[rho_array] + node;
+  const bool forced = row_forced_[force_set_][node / box_.n()[0]] != 0;
+  for (int a = 0; a < 3; ++a) s.force[a] = forced ? force(force_set_, a) + node : zero_row_.data();
   s.count = box_.n()[0];
   return s;
 }
@@ -63,7 +59,7 @@ void LbFluid<T>::sweep_row(int row) {
   const NodeSpan<T> run = row_span(y, z);
   if (!odd_next_) {
     collide(run, rates_);
-    clear_force(row);
+    clear_force(last_set(), row);
     return;
   }
   // Only links whose upstream node lies off the row's ends: 5 at each end, or all
@@ -84,30 +80,35 @@ void LbFluid<T>::sweep_row(int row) {
   for (int e = 0; e < count; ++e) *ends[e].run = *ends[e].actual + ends[e].shift;
   collide(run, rates_);
   for (int e = 0; e < count; ++e) *ends[e].actual = *ends[e].run + ends[e].shift;
-  clear_force(row);
+  clear_force(last_set(), row);
 }
 
+// The last step's force, no longer needed once this step collides: the set
+// then gathers the step after this one's.
 template <class T>
-void LbFluid<T>::clear_force(int row) {
-  if (row_forced_[row] == 0) return;
-  for (int a = force_array; a < force_array + 3; ++a)
-    std::fill(arrays_[a] + box_.row_start(row), arrays_[a] + box_.row_start(row + 1), T(0));
-  row_forced_[row] = 0;
+void LbFluid<T>::clear_force(int set, int row) {
+  if (row_forced_[set][row] == 0) return;
+  for (int a = 0; a < 3; ++a)
+    std::fill(force(set, a) + box_.row_start(row), force(set, a) + box_.row_start(row + 1), T(0));
+  row_forced_[set][row] = 0;
 }
 
 template <class T>
 void LbFluid<T>::step() {
 #pragma omp parallel for schedule(static) if (threaded())
   for (int row = 0; row < box_.rows(); ++row) sweep_row(row);
+  for (int a = 0; a < 3; ++a) last_body_[a] = rates_.body[a];
+  force_set_ = last_set();
   odd_next_ = !odd_next_;
+  fields_initial_ = false;
   streamed_field_valid_ = false;
 }
 
 template void LbFluid<double>::step();
 template void LbFluid<float>::step();
-template LbFluid<double>::RunLinks LbFluid<double>::run_links(int, int) const;
-template LbFluid<float>::RunLinks LbFluid<float>::run_links(int, int) const;
-template void LbFluid<double>::clear_force(int);
-template void LbFluid<float>::clear_force(int);
+template LbFluid<double>::RunLinks LbFluid<double>::run_links(int, int, bool) const;
+template LbFluid<float>::RunLinks LbFluid<float>::run_links(int, int, bool) const;
+template void LbFluid<double>::clear_force(int, int);
+template void LbFluid<float>::clear_force(int, int);
 
 }  // namespace cytosol

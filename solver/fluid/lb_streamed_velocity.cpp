@@ -14,18 +14,21 @@ namespace cytosol {
 using namespace d3q19;
 
 template <class T>
-Vec3 LbFluid<T>::streamed_velocity(int x, int y, int z) const {
+typename LbFluid<T>::Linked LbFluid<T>::linked(int x, int y, int z, int q, bool odd) const {
   const std::int64_t site = box_.site(x, y, z);
+  if (!odd) return {population(q) + site, 0.0};  // natural slots: the odd sweep streamed them in
+  const PullLink link = box_.pull(x, y, z, q);
+  return link.bounced ? Linked{population(q) + site, link.shift}
+                      : Linked{population(opposite(q)) + link.site, 0.0};
+}
+
+template <class T>
+Vec3 LbFluid<T>::streamed_velocity(int x, int y, int z) const {
   double rho = 1.0;
   Vec3 j = Vec3::Zero();
   for (int q = 0; q < Q; ++q) {
-    double f;
-    if (!odd_next_) {
-      f = population(q)[site];  // natural slots: the odd sweep already streamed them in
-    } else {
-      const PullLink link = box_.pull(x, y, z, q);
-      f = link.bounced ? population(q)[site] + link.shift : population(opposite(q))[link.site];
-    }
+    const Linked l = linked(x, y, z, q, odd_next_);
+    const double f = *l.at + l.shift;
     rho += f;
     j += f * Vec3(c[q][0], c[q][1], c[q][2]);
   }
@@ -42,7 +45,7 @@ const double* LbFluid<T>::streamed_velocity_field(int axis) const {
 #pragma omp parallel for schedule(static) if (threaded())
     for (int row = 0; row < box_.rows(); ++row) {
       const int y = row % ny, z = row / ny;
-      const RunLinks links = run_links(y, z);
+      const RunLinks links = run_links(y, z, odd_next_);
       const T* pop[Q];
       T shift[Q];
       for (int q = 0; q < Q; ++q) {
@@ -76,6 +79,8 @@ const double* LbFluid<T>::streamed_velocity_field(int axis) const {
 template const double* LbFluid<double>::streamed_velocity_field(int) const;
 template const double* LbFluid<float>::streamed_velocity_field(int) const;
 template Vec3 LbFluid<double>::streamed_velocity(int, int, int) const;
+template LbFluid<double>::Linked LbFluid<double>::linked(int, int, int, int, bool) const;
+template LbFluid<float>::Linked LbFluid<float>::linked(int, int, int, int, bool) const;
 template Vec3 LbFluid<float>::streamed_velocity(int, int, int) const;
 
 }  // namespace cytosol

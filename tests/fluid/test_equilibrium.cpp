@@ -48,21 +48,17 @@ TEST(Equilibrium, MomentsAreDensityMomentumAndStress) {
   }
 }
 
-// Collides one node held in `f` (deviations) in place and returns its fields.
-std::array<double, 4> collide_node(std::array<double, Q>& f, const Relaxation<double>& r,
-                                   const double force[3]) {
-  std::array<double, 4> fields{};
+// Collides one node held in `f` (deviations) in place.
+void collide_node(std::array<double, Q>& f, const Relaxation<double>& r, const double force[3]) {
   NodeSpan<double> s;
   for (int q = 0; q < Q; ++q) s.pop[q] = &f[q], s.shift[q] = 0;
-  for (int a = 0; a < 3; ++a) s.force[a] = &force[a], s.u[a] = &fields[1 + a];
-  s.rho = &fields[0];
+  for (int a = 0; a < 3; ++a) s.force[a] = &force[a];
   s.count = 1;
   collide(s, r);
   // The collision stores f*_p in slot opposite(p) (the AA even sweep).
   std::array<double, Q> post;
   for (int p = 0; p < Q; ++p) post[p] = f[d3q19::opposite(p)];
   f = post;
-  return fields;
 }
 
 TEST(Equilibrium, IsAFixedPointOfBgkAndTrt) {
@@ -73,21 +69,20 @@ TEST(Equilibrium, IsAFixedPointOfBgkAndTrt) {
       std::array<double, Q> f;
       for (int q = 0; q < Q; ++q) f[q] = equilibrium_deviation(q, s.rho, s.u[0], s.u[1], s.u[2]);
       const std::array<double, Q> before = f;
-      const auto fields = collide_node(f, r, no_force);
+      collide_node(f, r, no_force);
       for (int q = 0; q < Q; ++q) EXPECT_NEAR(f[q], before[q], 1e-16);
-      EXPECT_NEAR(fields[0], s.rho, 1e-15);
-      for (int a = 0; a < 3; ++a) EXPECT_NEAR(fields[1 + a], s.u[a], 1e-16);
     }
   }
 }
 
-TEST(Equilibrium, GuoForcingAddsTheForceAndHalfOfItToTheVelocity) {
+// The fields rest on this: u = (sum c f* - F/2) / rho after the collision (lb_fields.cpp).
+TEST(Equilibrium, GuoForcingAddsTheForceToTheMomentum) {
   const double force[3] = {1e-3, -2e-3, 5e-4};
   const Relaxation<double> r{1 / 0.9, 1 / 0.6, {1e-4, 0, 0}};
   const State s = states[1];
   std::array<double, Q> f;
   for (int q = 0; q < Q; ++q) f[q] = equilibrium_deviation(q, s.rho, s.u[0], s.u[1], s.u[2]);
-  const auto fields = collide_node(f, r, force);
+  collide_node(f, r, force);
   double rho = 0, j[3] = {};
   for (int q = 0; q < Q; ++q) {
     rho += d3q19::w[q] + f[q];
@@ -95,10 +90,7 @@ TEST(Equilibrium, GuoForcingAddsTheForceAndHalfOfItToTheVelocity) {
   }
   const double F[3] = {force[0] + r.body[0], force[1], force[2]};
   EXPECT_NEAR(rho, s.rho, 1e-15);
-  for (int a = 0; a < 3; ++a) {
-    EXPECT_NEAR(j[a], s.rho * s.u[a] + F[a], 1e-16);
-    EXPECT_NEAR(fields[1 + a], s.u[a] + 0.5 * F[a] / s.rho, 1e-16);
-  }
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(j[a], s.rho * s.u[a] + F[a], 1e-16);
 }
 
 }  // namespace
