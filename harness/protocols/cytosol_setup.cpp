@@ -38,10 +38,10 @@ particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, particles::Ov
 
 std::vector<KeySpec> cytosol_parameters() {
   // No DPs unless the case asks; when it does, Table 7's first row (phi 0.5, r_h 0.2,
-  // gamma_dpd 2.5) and a DP-fluid friction the fluid's nodes can take at the paper's dt:
-  // 15 DPs per node at phi 0.5 load a node with 15 x 0.5 fg/us (fluid_side_bound.hpp).
-  auto specs = dp_parameters({.phi = 0.0, .r_h_um = 0.2, .gamma_dpd = 2.5,
-                              .coupling_rule = "fixed", .coupling_fg_us = 0.5});
+  // gamma_dpd 2.5) and the default DP-fluid friction, which the fluid's nodes can take at
+  // the paper's dt: 15 DPs per node at phi 0.5 load a node with 15 x 0.5 fg/us
+  // (fluid_side_bound.hpp).
+  auto specs = dp_parameters({.phi = 0.0, .r_h_um = 0.2, .gamma_dpd = 2.5});
   specs.push_back(text("seeding_file", "",
                        "relaxed DP seeding read from here if it exists (same r_h_um and phi), else "
                        "written; empty: seed every run"));

@@ -16,8 +16,11 @@ struct DpDefaults {
   double phi = 0.5;
   double r_h_um = 0.5;
   double gamma_dpd = 3.0;  // nN s/m
-  std::string coupling_rule = "stokes";
-  double coupling_fg_us = 1.0;
+  // ESPResSo couples every particle to the fluid with one friction: by default the DPs
+  // take the 1002-node RBC's (the group's rule gives 0.485 nN s/m in 1.2 mPa s), so
+  // every viscometer measures the cytosol the cells hold.
+  std::string coupling_rule = "fixed";
+  double coupling_fg_us = 0.5;  // nN s/m
 };
 
 // phi, r_h_um, gamma_dpd, conservative, conservative_without_dpd, dp_mass_fg,
