@@ -25,59 +25,31 @@ typename LbFluid<T>::NodeFields LbFluid<T>::fields(int x, int y, int z) const {
     }
     return {rho, j / rho};
   }
-  for (int q = 0; q < Q; ++q) {
-    const Linked l = linked(x, y, z, q, !odd_next_);
-    const double f_post = *l.at - l.shift;  // population opposite(q) after the collision
-    rho += f_post;
-    j -= f_post * Vec3(c[q][0], c[q][1], c[q][2]);
-  }
+  const Moments m = moments(x, y, z, !odd_next_, -1);
   Vec3 F;
   for (int a = 0; a < 3; ++a) F[a] = double(last_body_[a]) + double(force(last_set(), a)[node]);
-  return {rho, (j - 0.5 * F) / rho};
+  return {m.rho, (m.j - 0.5 * F) / m.rho};
 }
 
 template <class T>
 void LbFluid<T>::row_fields(int row, RowFields& out) const {
-  const int nx = box_.n()[0], ny = box_.n()[1], y = row % ny, z = row / ny;
-  double *rho = out.rho.data(), *ux = out.ux.data(), *uy = out.uy.data(), *uz = out.uz.data();
-  auto node_by_node = [&](int x) {
-    const NodeFields f = fields(x, y, z);
-    rho[x] = f.rho, ux[x] = f.u[0], uy[x] = f.u[1], uz[x] = f.u[2];
-  };
+  const int nx = box_.n()[0], ny = box_.n()[1];
+  double* u[3] = {out.ux.data(), out.uy.data(), out.uz.data()};
   if (fields_initial_) {
-    for (int x = 0; x < nx; ++x) node_by_node(x);
+    for (int x = 0; x < nx; ++x) {
+      const NodeFields f = fields(x, row % ny, row / ny);
+      out.rho[x] = f.rho;
+      for (int a = 0; a < 3; ++a) u[a][x] = f.u[a];
+    }
     return;
   }
-  const RunLinks links = run_links(y, z, !odd_next_);
-  const T* pop[Q];
-  double shift[Q];
-  for (int q = 0; q < Q; ++q) {
-    pop[q] = population(links.slot[q]) + links.site[q];
-    shift[q] = links.shift[q];
-  }
+  row_moments(row, !odd_next_, -1, out);  // the momentum j + F/2 goes in u
   const std::int64_t first = box_.row_start(row);
-  const T* Fx = force(last_set(), 0) + first;
-  const T* Fy = force(last_set(), 1) + first;
-  const T* Fz = force(last_set(), 2) + first;
-  const double bx = last_body_[0], by = last_body_[1], bz = last_body_[2];
-  // The interior in one vector loop; the end nodes' x-links wrap or bounce.
-#pragma omp simd
-  for (int x = 1; x < nx - 1; ++x) {
-    double r = 1.0, j[3] = {0.0, 0.0, 0.0};
-#pragma GCC unroll 19
-    for (int q = 0; q < Q; ++q) {
-      const double f_post = pop[q][x] - shift[q];
-      r += f_post;
-#pragma GCC unroll 3
-      for (int a = 0; a < 3; ++a) j[a] -= c[q][a] * f_post;
-    }
-    rho[x] = r;
-    ux[x] = (j[0] - 0.5 * (bx + Fx[x])) / r;
-    uy[x] = (j[1] - 0.5 * (by + Fy[x])) / r;
-    uz[x] = (j[2] - 0.5 * (bz + Fz[x])) / r;
+  for (int a = 0; a < 3; ++a) {
+    const T* F = force(last_set(), a) + first;
+    const double body = last_body_[a];
+    for (int x = 0; x < nx; ++x) u[a][x] = (u[a][x] - 0.5 * (body + F[x])) / out.rho[x];
   }
-  node_by_node(0);
-  if (nx > 1) node_by_node(nx - 1);
 }
 
 template <class T>

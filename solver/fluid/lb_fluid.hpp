@@ -92,6 +92,14 @@ class LbFluid final : public Fluid {
     double shift;
   };
   Linked linked(int x, int y, int z, int q, bool odd) const;
+  // Density and momentum at the locations a sweep of parity `odd` reads, taken as
+  // they are (sign +1: the populations that sweep will collide) or as the
+  // post-collision populations opposite(q) the last sweep wrote there (sign -1).
+  struct Moments {
+    double rho;
+    Vec3 j;
+  };
+  Moments moments(int x, int y, int z, bool odd, int sign) const;
   NodeSpan<T> row_span(int y, int z);
   void sweep_row(int row);
   void clear_force(int set, int row);
@@ -114,6 +122,8 @@ class LbFluid final : public Fluid {
     std::vector<double> rho, ux, uy, uz;
   };
   void row_fields(int row, RowFields& out) const;
+  // moments() for the nodes of a row: out.rho, and the momentum in out.ux, uy, uz.
+  void row_moments(int row, bool odd, int sign, RowFields& out) const;
   // The same for every node, kept until the populations change (when many points ask).
   const double* streamed_velocity_field(int axis) const;
   // What is wrong at a node, checked cheaply; described in words by describe().

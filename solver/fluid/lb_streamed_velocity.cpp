@@ -23,16 +23,52 @@ typename LbFluid<T>::Linked LbFluid<T>::linked(int x, int y, int z, int q, bool 
 }
 
 template <class T>
-Vec3 LbFluid<T>::streamed_velocity(int x, int y, int z) const {
+typename LbFluid<T>::Moments LbFluid<T>::moments(int x, int y, int z, bool odd, int sign) const {
   double rho = 1.0;
   Vec3 j = Vec3::Zero();
   for (int q = 0; q < Q; ++q) {
-    const Linked l = linked(x, y, z, q, odd_next_);
-    const double f = *l.at + l.shift;
+    const Linked l = linked(x, y, z, q, odd);
+    const double f = *l.at + sign * l.shift;
     rho += f;
-    j += f * Vec3(c[q][0], c[q][1], c[q][2]);
+    j += (sign * f) * Vec3(c[q][0], c[q][1], c[q][2]);
   }
-  return j / rho;
+  return {rho, j};
+}
+
+template <class T>
+void LbFluid<T>::row_moments(int row, bool odd, int sign, RowFields& out) const {
+  const int nx = box_.n()[0], ny = box_.n()[1], y = row % ny, z = row / ny;
+  const RunLinks links = run_links(y, z, odd);
+  const T* pop[Q];
+  T shift[Q];
+  for (int q = 0; q < Q; ++q) {
+    pop[q] = population(links.slot[q]) + links.site[q];
+    shift[q] = T(sign * links.shift[q]);
+  }
+  double *rho = out.rho.data(), *jx = out.ux.data(), *jy = out.uy.data(), *jz = out.uz.data();
+  // The interior of the row in one vector loop; the end nodes' x-links wrap or bounce.
+#pragma omp simd
+  for (int x = 1; x < nx - 1; ++x) {
+    double r = 1.0, j[3] = {0.0, 0.0, 0.0};
+#pragma GCC unroll 19
+    for (int q = 0; q < Q; ++q) {
+      const double f = pop[q][x] + shift[q];
+      r += f;
+#pragma GCC unroll 3
+      for (int a = 0; a < 3; ++a) j[a] += (sign * c[q][a]) * f;
+    }
+    rho[x] = r, jx[x] = j[0], jy[x] = j[1], jz[x] = j[2];
+  }
+  for (int x : {0, nx - 1}) {
+    const Moments m = moments(x, y, z, odd, sign);
+    rho[x] = m.rho, jx[x] = m.j[0], jy[x] = m.j[1], jz[x] = m.j[2];
+  }
+}
+
+template <class T>
+Vec3 LbFluid<T>::streamed_velocity(int x, int y, int z) const {
+  const Moments m = moments(x, y, z, odd_next_, +1);
+  return m.j / m.rho;
 }
 
 template <class T>
@@ -41,34 +77,19 @@ const double* LbFluid<T>::streamed_velocity_field(int axis) const {
   if (!streamed_field_valid_) {
     streamed_field_.resize(3 * nodes);
     double* const out = streamed_field_.data();
-    const int nx = box_.n()[0], ny = box_.n()[1];
-#pragma omp parallel for schedule(static) if (threaded())
-    for (int row = 0; row < box_.rows(); ++row) {
-      const int y = row % ny, z = row / ny;
-      const RunLinks links = run_links(y, z, odd_next_);
-      const T* pop[Q];
-      T shift[Q];
-      for (int q = 0; q < Q; ++q) {
-        pop[q] = population(links.slot[q]) + links.site[q];
-        shift[q] = T(links.shift[q]);
-      }
-      const std::int64_t first = box_.row_start(row);
-      // The interior of the row in one vector loop; the end nodes' x-links wrap or bounce.
-#pragma omp simd
-      for (int x = 1; x < nx - 1; ++x) {
-        double rho = 1.0, j[3] = {0.0, 0.0, 0.0};
-#pragma GCC unroll 19
-        for (int q = 0; q < Q; ++q) {
-          const double f = pop[q][x] + shift[q];
-          rho += f;
-#pragma GCC unroll 3
-          for (int a = 0; a < 3; ++a) j[a] += c[q][a] * f;
+    const int nx = box_.n()[0];
+#pragma omp parallel if (threaded())
+    {
+      RowFields m(nx);
+#pragma omp for schedule(static)
+      for (int row = 0; row < box_.rows(); ++row) {
+        row_moments(row, odd_next_, +1, m);
+        const std::int64_t first = box_.row_start(row);
+        for (int x = 0; x < nx; ++x) {
+          out[first + x] = m.ux[x] / m.rho[x];
+          out[nodes + first + x] = m.uy[x] / m.rho[x];
+          out[2 * nodes + first + x] = m.uz[x] / m.rho[x];
         }
-        for (int a = 0; a < 3; ++a) out[a * nodes + first + x] = j[a] / rho;
-      }
-      for (int x : {0, nx - 1}) {
-        const Vec3 u = streamed_velocity(x, y, z);
-        for (int a = 0; a < 3; ++a) out[a * nodes + first + x] = u[a];
       }
     }
     streamed_field_valid_ = true;
@@ -81,6 +102,10 @@ template const double* LbFluid<float>::streamed_velocity_field(int) const;
 template Vec3 LbFluid<double>::streamed_velocity(int, int, int) const;
 template LbFluid<double>::Linked LbFluid<double>::linked(int, int, int, int, bool) const;
 template LbFluid<float>::Linked LbFluid<float>::linked(int, int, int, int, bool) const;
+template LbFluid<double>::Moments LbFluid<double>::moments(int, int, int, bool, int) const;
+template LbFluid<float>::Moments LbFluid<float>::moments(int, int, int, bool, int) const;
+template void LbFluid<double>::row_moments(int, bool, int, RowFields&) const;
+template void LbFluid<float>::row_moments(int, bool, int, RowFields&) const;
 template Vec3 LbFluid<float>::streamed_velocity(int, int, int) const;
 
 }  // namespace cytosol
