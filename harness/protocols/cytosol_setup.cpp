@@ -24,8 +24,10 @@ particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, particles::Ov
     overlap = particles::measure_overlap(s.box, s.x, r_h);
     return s;
   }
-  auto cs = confinement::seed_in_cell(mesh, phi, confinement::paper_cell_seeding(r_h),
-                                      static_cast<std::uint64_t>(p.integer("seed")));
+  auto params = confinement::paper_cell_seeding(r_h);
+  params.membrane = inner_confinement(p);
+  auto cs =
+      confinement::seed_in_cell(mesh, phi, params, static_cast<std::uint64_t>(p.integer("seed")));
   if (cs.leaks > 0)
     throw BadInput("the seeding left " + std::to_string(cs.leaks) + " DPs outside the cell (phi " +
                    std::to_string(phi) + " is too dense for this mesh)");
@@ -36,15 +38,30 @@ particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, particles::Ov
 
 }  // namespace
 
+KeySpec c_star_parameter() {
+  return positive("c_star_r_h", "r_h", 2.0,
+                  "cutoff c* of the inner DP-membrane repulsion in units of r_h (Table A4: 2); "
+                  "the membrane's edge rule bounds it below",
+                  100.0);
+}
+
+confinement::ConfinementParams inner_confinement(const Params& p) {
+  auto inner = confinement::inner_confinement(p.num("r_h_um"));
+  inner.c_star_um = p.num("c_star_r_h") * p.num("r_h_um");
+  return inner;
+}
+
 std::vector<KeySpec> cytosol_parameters() {
   // No DPs unless the case asks; when it does, Table 7's first row (phi 0.5, r_h 0.2,
   // gamma_dpd 2.5) and the default DP-fluid friction, which the fluid's nodes can take at
   // the paper's dt: 15 DPs per node at phi 0.5 load a node with 15 x 0.5 fg/us
   // (fluid_side_bound.hpp).
   auto specs = dp_parameters({.phi = 0.0, .r_h_um = 0.2, .gamma_dpd = 2.5});
-  specs.push_back(text("seeding_file", "",
-                       "relaxed DP seeding read from here if it exists (same r_h_um and phi), else "
-                       "written; empty: seed every run"));
+  specs.push_back(c_star_parameter());
+  specs.push_back(
+      text("seeding_file", "",
+           "relaxed DP seeding read from here if it exists (same r_h_um and phi; the "
+           "seed and c_star_r_h are not recorded), else written; empty: seed every run"));
   return specs;
 }
 
@@ -53,12 +70,13 @@ Cytosol add_cytosol(Scene& scene, const Params& p, const Mesh& mesh, const Cell&
   Cytosol c;
   const particles::Seeding seeding = cell_seeding(p, mesh, c.seed);
   c.set = scene.world.points.size();
-  scene.world.points.push_back(make_dp_set(confinement::place_in_cell(seeding, mesh, centre_um), p));
+  scene.world.points.push_back(
+      make_dp_set(confinement::place_in_cell(seeding, mesh, centre_um), p));
   auto dp = dp_particles(p);
   dp.wall.reset();  // the membrane confines them
   scene.add(std::make_unique<particles::ParticleEffect>(c.set, dp));
   c.confinement = &scene.add(std::make_unique<confinement::ConfinementEffect>(
-      c.set, cell.set, mesh, 1, confinement::inner_confinement(p.num("r_h_um"))));
+      c.set, cell.set, mesh, 1, inner_confinement(p)));
   c.gamma = dp_coupling_gamma(p);
   c.implicit = dp_coupling_implicit(p);
   return c;

@@ -16,8 +16,15 @@
 
 namespace cytosol::harness {
 
-// dp_parameters (phi 0: no DPs) and seeding_file.
+// dp_parameters (phi 0: no DPs), c_star_r_h and seeding_file.
 std::vector<KeySpec> cytosol_parameters();
+
+// c_star_r_h: the inner F*_soft's cutoff c* in units of r_h. The paper tunes c* to the mesh
+// (Section 4); Table A4 gives 2 r_h for its mesh.
+KeySpec c_star_parameter();
+
+// Table A4's inner DP-membrane repulsion with the case's r_h_um and c_star_r_h.
+confinement::ConfinementParams inner_confinement(const Params& p);
 
 struct Cytosol {
   std::size_t set;

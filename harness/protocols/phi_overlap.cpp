@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "harness/protocols/cytosol_setup.hpp"
 #include "harness/protocols/registry.hpp"
 #include "solver/confinement/cell_overlap.hpp"
 #include "solver/mesh/make_rbc.hpp"
@@ -37,6 +38,8 @@ PointOutcome run(const Params& p, Progress& progress) {
   if (in_rbc != (p.has_effect("membrane") && p.has_effect("confinement")))
     throw BadInput("boundaries = rbc goes with the effects membrane and confinement, and only it");
   const Mesh rbc = in_rbc ? make_rbc(p.integer("rbc_nodes")) : Mesh{};
+  auto cell_params = confinement::paper_cell_seeding(r_h);
+  cell_params.membrane = inner_confinement(p);
   std::size_t leaks = 0;
   progress.begin(reps);
   for (int r = 0; r < reps; ++r) {
@@ -44,7 +47,7 @@ PointOutcome run(const Params& p, Progress& progress) {
     particles::Overlap overlap;
     particles::RelaxResult result;
     if (in_rbc) {
-      const auto rep = confinement::rbc_overlap_replication(rbc, phi, r_h, seed);
+      const auto rep = confinement::overlap_replication(rbc, phi, cell_params, seed);
       overlap = rep.overlap, result = rep.cell.relax, n = rep.cell.seeding.x.size();
       leaks += rep.cell.leaks;
     } else {
@@ -77,17 +80,21 @@ PointOutcome run(const Params& p, Progress& progress) {
 ProtocolSpec phi_overlap_protocol() {
   ProtocolSpec s;
   s.name = "phi_overlap";
-  s.doc = "Random seedings relaxed with conservative forces (Section 5.3, Table 3): d_min over the "
-          "replications and the largest number of pairs closer than 2 r_h. No fluid.";
+  s.doc =
+      "Random seedings relaxed with conservative forces (Section 5.3, Table 3): d_min over the "
+      "replications and the largest number of pairs closer than 2 r_h. No fluid.";
   s.parameters = {
       positive("phi", "", 0.5, "target volume fraction of the DPs", 0.74),
       positive("r_h_um", "um", 0.2, "DP radius (Table 3: 0.2)", 10.0),
-      positive("box_um", "um", 2.0, "cube side (Section 5.3: 2 um, the thickness of an RBC)", 100.0),
+      positive("box_um", "um", 2.0, "cube side (Section 5.3: 2 um, the thickness of an RBC)",
+               100.0),
       choice("boundaries", {"none", "yz", "rbc"}, "none",
              "periodic cube, walls on the y and z faces, or inside the RBC (box_um unused)"),
       integer("rbc_nodes", 1002, "RBC mesh nodes (Table A2), for boundaries = rbc", 12, 1e7),
+      c_star_parameter(),
       choice("wall_model", {"mirror", "pair"}, "mirror",
-             "DP-wall force: the pair soft sphere on the centre-wall distance (cutoff 2 r_h), or its mirror image (cutoff r_h)"),
+             "DP-wall force: the pair soft sphere on the centre-wall distance (cutoff 2 r_h), or "
+             "its mirror image (cutoff r_h)"),
       integer("replications", 10, "independent random seedings", 1, 1e6),
       integer("seed", 1, "seed of the first replication; replication r uses seed + r", 0, 1e15),
   };

@@ -10,13 +10,13 @@ SETUPS = {"none": ("cube_no_boundaries", "cube, no boundaries", "s"),
           "rbc": ("rbc", "RBC", "D")}
 
 
-@figure("phi_overlap", size=(10, 4.2),
+@figure("phi_overlap", "phi_overlap_rbc", size=(10, 4.2),
         caption="Table 3: minimal particle distance d_min (left; 2 r_h dotted) and the number of overlapping "
                 "pairs n_pairs (right) after relaxation against phi, per boundary set-up; open markers: the paper.")
 def overlap(result, refs, fig):
     f = points_with(result, "phi", "d_min_um", "n_pairs")
     left, right = fig.subplots(1, 2)
-    for label, g in groups(f, ["boundaries", "r_h_um"]):
+    for label, g in groups(f, ["boundaries", "r_h_um", "c_star_r_h"]):
         g = g.sort_values("phi")
         left.plot(g["phi"], g["d_min_um"], "o-", label=label or "this run")
         right.plot(g["phi"], g["n_pairs"], "o-", label=label or "this run")

@@ -10,9 +10,4 @@ CellOverlap overlap_replication(const Mesh& mesh, double phi, const CellSeedPara
   return out;
 }
 
-CellOverlap rbc_overlap_replication(const Mesh& mesh, double phi, double r_h_um,
-                                    std::uint64_t seed) {
-  return overlap_replication(mesh, phi, paper_cell_seeding(r_h_um), seed);
-}
-
 }  // namespace cytosol::confinement

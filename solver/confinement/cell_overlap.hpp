@@ -16,8 +16,4 @@ struct CellOverlap {
 CellOverlap overlap_replication(const Mesh& mesh, double phi, const CellSeedParams& params,
                                 std::uint64_t seed);
 
-// With the paper's parameters (paper_cell_seeding); mesh: the 1002-node make_rbc().
-CellOverlap rbc_overlap_replication(const Mesh& mesh, double phi, double r_h_um,
-                                    std::uint64_t seed);
-
 }  // namespace cytosol::confinement

@@ -100,7 +100,7 @@ TEST(CellSeeding, RefusesAMeshTheCutoffDoesNotClose) {
 }
 
 TEST(RbcOverlap, RelaxesBelowJammingWithoutOverlapOrLeaks) {
-  const CellOverlap r = rbc_overlap_replication(rbc(), 0.3, 0.2, 1);
+  const CellOverlap r = overlap_replication(rbc(), 0.3, paper_cell_seeding(0.2), 1);
   EXPECT_EQ(r.cell.seeding.x.size(), 835u);  // 0.3 * 93.29 um^3 / (4/3 pi 0.2^3)
   EXPECT_EQ(r.cell.leaks, 0u);
   EXPECT_TRUE(r.cell.relax.converged);

@@ -145,11 +145,13 @@ def stokes_drag_box_sweep(tier="full"):
     return r
 
 
-def phi_overlap(tier="full"):
+CUBE_COLUMNS = (("none", (0.461, 0.503, 0.545)), ("yz", (0.503, 0.524, 0.545)))
+
+
+def phi_overlap(tier="full", case="phi_overlap", columns=CUBE_COLUMNS):
     points, checks = [], []
     setups = {"none": "cube_no_boundaries", "yz": "cube_boundaries", "rbc": "rbc"}
-    for boundaries, phis in (("none", (0.461, 0.503, 0.545)), ("yz", (0.503, 0.524, 0.545)),
-                             ("rbc", (0.467, 0.485, 0.503))):
+    for boundaries, phis in columns:
         for phi in phis:
             d_min = ref(f"table3.{setups[boundaries]}.phi{phi}.d_min_um") * 0.99
             n = ref(f"table3.{setups[boundaries]}.phi{phi}.n_pairs") * 1.1
@@ -158,7 +160,11 @@ def phi_overlap(tier="full"):
             name = f"table3.{setups[boundaries]}.phi{phi}.d_min_um"
             checks.append(check("d_min_um", d_min, ref(name), rel=0.02, at={"phi": phi, "boundaries": boundaries},
                                 unit="um", reference_name=name))
-    return result("phi_overlap", tier, points, checks, source="Table 3")
+    return result(case, tier, points, checks, source="Table 3")
+
+
+def phi_overlap_rbc(tier="full"):
+    return phi_overlap(tier, "phi_overlap_rbc", (("rbc", (0.467, 0.485, 0.503)),))
 
 
 def parallel_plates(tier="full", case="parallel_plates", gammas=(0.0, 1.5, 3.0)):
@@ -228,9 +234,9 @@ def rbc_release_membrane_viscosity(tier="full"):
     return result("rbc_release_membrane_viscosity", tier, points, checks, source="Section 7.1")
 
 
-CASES = {f.__name__: f for f in (empty_channel_viscosity, stokes_drag_box_sweep, phi_overlap, parallel_plates,
-                                 conservative_only_viscosity, drag_in_suspension, rbc_stretching, rbc_release,
-                                 rbc_release_membrane_viscosity)}
+CASES = {f.__name__: f for f in (empty_channel_viscosity, stokes_drag_box_sweep, phi_overlap, phi_overlap_rbc,
+                                 parallel_plates, conservative_only_viscosity, drag_in_suspension, rbc_stretching,
+                                 rbc_release, rbc_release_membrane_viscosity)}
 
 
 def file_name(r):
