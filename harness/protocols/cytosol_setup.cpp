@@ -24,10 +24,8 @@ particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, particles::Ov
     overlap = particles::measure_overlap(s.box, s.x, r_h);
     return s;
   }
-  auto params = confinement::paper_cell_seeding(r_h);
-  params.membrane = inner_confinement(p);
-  auto cs =
-      confinement::seed_in_cell(mesh, phi, params, static_cast<std::uint64_t>(p.integer("seed")));
+  auto cs = confinement::seed_in_cell(mesh, phi, cell_seeding_params(p),
+                                      static_cast<std::uint64_t>(p.integer("seed")));
   if (cs.leaks > 0)
     throw BadInput("the seeding left " + std::to_string(cs.leaks) + " DPs outside the cell (phi " +
                    std::to_string(phi) + " is too dense for this mesh)");
@@ -39,7 +37,7 @@ particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, particles::Ov
 }  // namespace
 
 KeySpec c_star_parameter() {
-  return positive("c_star_r_h", "r_h", 2.0,
+  return positive("c_star_r_h", "r_h", confinement::inner_confinement(1.0).c_star_um,
                   "cutoff c* of the inner DP-membrane repulsion in units of r_h (Table A4: 2); "
                   "the membrane's edge rule bounds it below",
                   100.0);
@@ -49,6 +47,12 @@ confinement::ConfinementParams inner_confinement(const Params& p) {
   auto inner = confinement::inner_confinement(p.num("r_h_um"));
   inner.c_star_um = p.num("c_star_r_h") * p.num("r_h_um");
   return inner;
+}
+
+confinement::CellSeedParams cell_seeding_params(const Params& p) {
+  auto params = confinement::paper_cell_seeding(p.num("r_h_um"));
+  params.membrane = inner_confinement(p);
+  return params;
 }
 
 std::vector<KeySpec> cytosol_parameters() {

@@ -9,6 +9,7 @@
 
 #include "harness/protocol.hpp"
 #include "harness/protocols/cell_setup.hpp"
+#include "solver/confinement/cell_seeding.hpp"
 #include "solver/confinement/confinement_effect.hpp"
 #include "solver/mesh/mesh.hpp"
 #include "solver/particles/measures.hpp"
@@ -25,6 +26,9 @@ KeySpec c_star_parameter();
 
 // Table A4's inner DP-membrane repulsion with the case's r_h_um and c_star_r_h.
 confinement::ConfinementParams inner_confinement(const Params& p);
+
+// The paper's seeding in a cell (cell_seeding.hpp) with that inner repulsion.
+confinement::CellSeedParams cell_seeding_params(const Params& p);
 
 struct Cytosol {
   std::size_t set;

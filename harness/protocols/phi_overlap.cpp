@@ -38,8 +38,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   if (in_rbc != (p.has_effect("membrane") && p.has_effect("confinement")))
     throw BadInput("boundaries = rbc goes with the effects membrane and confinement, and only it");
   const Mesh rbc = in_rbc ? make_rbc(p.integer("rbc_nodes")) : Mesh{};
-  auto cell_params = confinement::paper_cell_seeding(r_h);
-  cell_params.membrane = inner_confinement(p);
+  const auto cell_params = cell_seeding_params(p);
   std::size_t leaks = 0;
   progress.begin(reps);
   for (int r = 0; r < reps; ++r) {

@@ -10,20 +10,21 @@ from plotting import each_series
 
 BIO_KEY = "text.tc_s.bio"
 PAPER_COLOURS = {0.0: "grey", 0.485: "black", 0.5: "tab:red"}  # Figure 6's; orange is the biological curve
-PAPER_C_STAR = 2.0  # Table A4, inner: c* = 2 r_h
+C_STAR_KEY = "tableA4.inner.cutoff_over_r_h"
 PAPER_HEX = {matplotlib.colors.to_hex(c) for c in [*PAPER_COLOURS.values(), "tab:orange"]}
 
 
-def colours_of(runs):
-    """Figure 6's colour for each run of the paper's set-up (Table A4's c* = 2 r_h); other runs take the cycle's."""
+def colours_of(runs, refs):
+    """Figure 6's colour for each run of the paper's set-up (Table A4's c*); other runs take the cycle's."""
+    paper_c_star = refs.value(C_STAR_KEY)
     free = [c for c in matplotlib.rcParams["axes.prop_cycle"].by_key()["color"]
             if matplotlib.colors.to_hex(c) not in PAPER_HEX]
     cycle = iter(free * len(runs))
     own, out = {}, []
     for _, point, _, _ in runs:
         parameters = point["parameters"]
-        key = (parameters.get("phi"), parameters.get("c_star_r_h", PAPER_C_STAR))
-        if key[1] == PAPER_C_STAR and key[0] in PAPER_COLOURS:
+        key = (parameters.get("phi"), parameters.get("c_star_r_h", paper_c_star))
+        if key[1] == paper_c_star and key[0] in PAPER_COLOURS:
             out.append(PAPER_COLOURS[key[0]])
         else:
             out.append(own.setdefault(key, next(cycle)))
@@ -38,7 +39,7 @@ def relaxation(result, refs, fig):
     ax = fig.subplots()
     t = np.linspace(0, max(max(ts) for _, _, ts, _ in runs), 200)
     drawn = set()
-    for colour, (label, point, ts, ratio) in zip(colours_of(runs), runs):
+    for colour, (label, point, ts, ratio) in zip(colours_of(runs, refs), runs):
         phi = point["parameters"].get("phi")
         ax.plot(ts, ratio, ":", lw=2, color=colour, label=label or "simulation")
         t_c = point.get("measured", {}).get("t_c_s")
