@@ -17,9 +17,9 @@
 namespace cytosol::harness {
 namespace {
 
-constexpr std::string_view kMagic = "# cytosol-seeding v1";
-constexpr std::array<std::string_view, 6> kKeys = {"r_h_um",   "phi",  "box_um",
-                                                   "periodic", "seed", "n"};
+constexpr std::string_view kMagic = "# cytosol-seeding v2";
+constexpr std::array<std::string_view, 7> kKeys = {"r_h_um", "phi",       "box_um", "periodic",
+                                                   "seed",   "c_star_um", "n"};
 
 std::string exact(double v) {
   std::array<char, 32> buf{};
@@ -88,7 +88,7 @@ void write_seeding(const std::string& path, const particles::Seeding& s) {
     out << kMagic << " r_h_um=" << exact(s.r_h_um) << " phi=" << exact(s.phi)
         << " box_um=" << exact(L[0]) << ',' << exact(L[1]) << ',' << exact(L[2])
         << " periodic=" << p[0] << ',' << p[1] << ',' << p[2] << " seed=" << s.seed
-        << " n=" << s.x.size() << '\n';
+        << " c_star_um=" << exact(s.c_star_um) << " n=" << s.x.size() << '\n';
     for (const Vec3& x : s.x)
       out << exact(x[0]) << ' ' << exact(x[1]) << ' ' << exact(x[2]) << '\n';
   });
@@ -99,7 +99,10 @@ particles::Seeding read_seeding(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw SeedingFileError(path + ": cannot open for reading");
   std::string text;
-  if (!std::getline(in, text) || !std::string_view(text).starts_with(kMagic))
+  const bool read = static_cast<bool>(std::getline(in, text));
+  if (read && std::string_view(text).starts_with("# cytosol-seeding v1"))
+    r.fail(1, "a v1 seeding file, which does not record c_star_um: delete it and the case reseeds");
+  if (!read || !std::string_view(text).starts_with(kMagic))
     r.fail(1, "not a seeding file: the first line must begin with '" + std::string(kMagic) + "'");
 
   std::map<std::string_view, std::string_view> header;
@@ -121,9 +124,11 @@ particles::Seeding read_seeding(const std::string& path) {
   const auto L = r.triple<double>(header["box_um"], 1, "box_um");
   const auto periodic = r.triple<int>(header["periodic"], 1, "periodic");
   s.seed = r.number<std::uint64_t>(header["seed"], 1, "seed");
+  s.c_star_um = r.number<double>(header["c_star_um"], 1, "c_star_um");
   const auto n = r.number<std::size_t>(header["n"], 1, "n");
   if (!(s.r_h_um > 0.0)) r.fail(1, "r_h_um must be > 0");
   if (!(s.phi >= 0.0 && s.phi < 1.0)) r.fail(1, "phi must be in [0, 1)");
+  if (!(s.c_star_um >= 0.0)) r.fail(1, "c_star_um must be >= 0");
   for (int k = 0; k < 3; ++k) {
     if (!(L[k] > 0.0)) r.fail(1, "box_um must be > 0 on every axis");
     if (periodic[k] != 0 && periodic[k] != 1) r.fail(1, "periodic takes 0 or 1 per axis");

@@ -1,7 +1,9 @@
 #include "harness/protocols/cytosol_setup.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include "harness/io/seeding_io.hpp"
 #include "harness/protocols/dp_setup.hpp"
@@ -11,21 +13,29 @@
 namespace cytosol::harness {
 namespace {
 
-// The relaxed seeding of the file, when it holds this r_h and phi; else a new one, saved.
+// What a seeding was made with, as the mismatch message lists it.
+std::string provenance(double r_h_um, double phi, std::uint64_t seed, double c_star_um) {
+  return "r_h_um = " + std::to_string(r_h_um) + ", phi = " + std::to_string(phi) +
+         ", seed = " + std::to_string(seed) + ", c* = " + std::to_string(c_star_um) + " um";
+}
+
+}  // namespace
+
 particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, particles::Overlap& overlap) {
   const double r_h = p.num("r_h_um"), phi = p.num("phi");
+  const auto seed = static_cast<std::uint64_t>(p.integer("seed"));
+  const double c_star = inner_confinement(p).c_star_um;
   const std::string file = p.str("seeding_file");
   if (!file.empty() && std::filesystem::exists(file)) {
     particles::Seeding s = read_seeding(file);
-    if (s.r_h_um != r_h || s.phi != phi)
-      throw BadInput("seeding_file " + file + " holds r_h_um = " + std::to_string(s.r_h_um) +
-                     ", phi = " + std::to_string(s.phi) + "; the case asks for r_h_um = " +
-                     std::to_string(r_h) + ", phi = " + std::to_string(phi));
+    if (s.r_h_um != r_h || s.phi != phi || s.seed != seed || s.c_star_um != c_star)
+      throw BadInput("seeding_file " + file + " was seeded with " +
+                     provenance(s.r_h_um, s.phi, s.seed, s.c_star_um) + "; the case asks for " +
+                     provenance(r_h, phi, seed, c_star) + " (delete the file to reseed)");
     overlap = particles::measure_overlap(s.box, s.x, r_h);
     return s;
   }
-  auto cs = confinement::seed_in_cell(mesh, phi, cell_seeding_params(p),
-                                      static_cast<std::uint64_t>(p.integer("seed")));
+  auto cs = confinement::seed_in_cell(mesh, phi, cell_seeding_params(p), seed);
   if (cs.leaks > 0)
     throw BadInput("the seeding left " + std::to_string(cs.leaks) + " DPs outside the cell (phi " +
                    std::to_string(phi) + " is too dense for this mesh)");
@@ -33,8 +43,6 @@ particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, particles::Ov
   if (!file.empty()) write_seeding(file, cs.seeding);
   return cs.seeding;
 }
-
-}  // namespace
 
 KeySpec c_star_parameter() {
   return positive("c_star_r_h", "r_h", confinement::inner_confinement(1.0).c_star_um,
@@ -64,8 +72,8 @@ std::vector<KeySpec> cytosol_parameters() {
   specs.push_back(c_star_parameter());
   specs.push_back(
       text("seeding_file", "",
-           "relaxed DP seeding read from here if it exists (same r_h_um and phi; the "
-           "seed and c_star_r_h are not recorded), else written; empty: seed every run"));
+           "relaxed DP seeding read from here if it exists (it must hold the case's r_h_um, "
+           "phi, seed and c_star_r_h), else written; empty: seed every run"));
   return specs;
 }
 

@@ -2,7 +2,7 @@
 // A cell's cytosol as a scene part (Sections 4 and 6): DPs seeded in the cell as the
 // paper does (solver/confinement/cell_seeding.hpp), their pair forces, the inner
 // DP-membrane repulsion of Table A4 and their friction with the fluid. The seeding is
-// read from `seeding_file` when it names an existing file for the same r_h and phi, and
+// read from `seeding_file` when it names an existing file made as this case makes it, and
 // written there otherwise, so later runs start from the same relaxed state.
 #include <cstddef>
 #include <vector>
@@ -29,6 +29,12 @@ confinement::ConfinementParams inner_confinement(const Params& p);
 
 // The paper's seeding in a cell (cell_seeding.hpp) with that inner repulsion.
 confinement::CellSeedParams cell_seeding_params(const Params& p);
+
+// The relaxed seeding in `mesh` (placed as seed_in_cell places it) and its overlap:
+// read from seeding_file when the file holds the case's r_h_um, phi, seed and c*; seeded and
+// written there when the file does not exist. Throws BadInput naming the file when it holds
+// another seeding.
+particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, particles::Overlap& overlap);
 
 struct Cytosol {
   std::size_t set;

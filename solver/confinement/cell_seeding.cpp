@@ -130,6 +130,7 @@ CellSeeding seed_in_cell(const Mesh& mesh, double phi, const CellSeedParams& par
                  .phi = phi,
                  .box = Domain{bounds.sizes(), {false, false, false}},
                  .seed = seed,
+                 .c_star_um = c_star,
                  .x = seeds_where(clear_inside, out.seed_box, n, seed)};
 
   const particles::SoftSphere force = params.membrane.force();

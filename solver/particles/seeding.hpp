@@ -61,6 +61,7 @@ struct Seeding {
   double phi = 0.0;
   Domain box;
   std::uint64_t seed = 0;
+  double c_star_um = 0.0;  // cutoff of the confining membrane's repulsion; 0: no membrane
   std::vector<Vec3> x;
 };
 

@@ -8,7 +8,7 @@
 
 #include "harness/io/mesh_io.hpp"
 #include "harness/mesh_command.hpp"
-
+#include "tests/harness/scratch_dir.hpp"
 
 namespace cytosol::harness {
 namespace {
@@ -26,14 +26,7 @@ Outcome run(std::vector<std::string> args) {
   return {status, out.str(), err.str()};
 }
 
-class MeshCommand : public testing::Test {
- protected:
-  fs::path dir = fs::temp_directory_path() /
-                 ("cytosol_mesh_cmd_" +
-                  std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
-  void SetUp() override { fs::create_directories(dir); }
-  void TearDown() override { fs::remove_all(dir); }
-};
+using MeshCommand = ScratchDir;
 
 TEST_F(MeshCommand, WritesThePaperSphereAsOffAndReportsIt) {
   const Outcome r =

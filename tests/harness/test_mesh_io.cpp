@@ -10,21 +10,15 @@
 #include "harness/io/mesh_io.hpp"
 #include "solver/mesh/make_rbc.hpp"
 #include "solver/mesh/make_sphere.hpp"
+#include "tests/harness/scratch_dir.hpp"
 
 namespace cytosol::harness {
 namespace {
 
 namespace fs = std::filesystem;
 
-class MeshFiles : public testing::Test {
+class MeshFiles : public ScratchDir {
  protected:
-  fs::path dir =
-      fs::temp_directory_path() /
-      ("cytosol_mesh_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-       "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  void SetUp() override { fs::create_directories(dir); }
-  void TearDown() override { fs::remove_all(dir); }
-
   fs::path file(const std::string& name, const std::string& content) const {
     const fs::path p = dir / name;
     std::ofstream(p, std::ios::binary) << content;
