@@ -49,6 +49,8 @@ RelaxResult relax(const Domain& box, std::span<Vec3> x, const RelaxParams& param
     throw std::invalid_argument("relax: needs a conservative force");
   if (!(params.contact_step_rh > 0.0 && params.max_step_rh > 0.0))
     throw std::invalid_argument("relax: contact_step_rh and max_step_rh must be > 0");
+  if (!(params.progress_window > 0 && params.patience_iterations >= params.progress_window))
+    throw std::invalid_argument("relax: needs 0 < progress_window <= patience_iterations");
   const PairForces forces{.conservative = params.conservative};
   const double cutoff = forces.cutoff_um();
   const double f_contact = std::visit(
@@ -64,6 +66,7 @@ RelaxResult relax(const Domain& box, std::span<Vec3> x, const RelaxParams& param
   std::vector<Vec3> f(x.size());
   const auto n = static_cast<std::ptrdiff_t>(x.size());
   RelaxResult out;
+  double pairs_window_ago = 0.0;  // pairs closer than 2 r_h one progress_window back
   for (;; ++out.iterations) {
     std::fill(f.begin(), f.end(), Vec3::Zero());
     list.update(box, x);
@@ -76,6 +79,14 @@ RelaxResult relax(const Domain& box, std::span<Vec3> x, const RelaxParams& param
     out.max_force_nN = std::sqrt(f2_max);
     out.converged = out.max_force_nN < tol;
     if (out.converged || out.iterations >= params.max_iterations) break;
+    if (out.iterations >= params.patience_iterations - params.progress_window &&
+        out.iterations % params.progress_window == 0) {
+      const std::size_t pairs = measure_overlap(box, x, params.r_h_um).n_pairs;
+      const bool falling =
+          static_cast<double>(pairs) < (1.0 - params.progress_fraction) * pairs_window_ago;
+      if (out.iterations >= params.patience_iterations && !falling) break;
+      pairs_window_ago = static_cast<double>(pairs);
+    }
 #pragma omp parallel for schedule(static) if (n >= kParallelFrom)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       Vec3 step = mobility * f[i];

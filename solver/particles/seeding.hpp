@@ -5,9 +5,14 @@
 // overdamped steepest descent with the conservative forces only (DP-DP and, on bounded
 // axes, DP-wall repulsion), x += mu F per iteration with each DP's displacement capped.
 // The mobility mu moves a DP that feels one contact force F(0.9 c) by contact_step_rh r_h.
-// It stops when every |F| < force_tol_rel F(0.9 c), or after max_iterations. With the
-// paper's soft sphere (a force that jumps to F(c) > 0 at the cutoff) an unjammed suspension
-// ends with no pair inside 2 r_h and all forces exactly zero; a jammed one at force balance.
+// It stops when every |F| < force_tol_rel F(0.9 c). With the paper's soft sphere (a force
+// that jumps to F(c) > 0 at the cutoff) an unjammed suspension ends there, with no pair
+// inside 2 r_h and all forces exactly zero. A jammed one never does: its DPs rattle across
+// the cutoffs and the pairs closer than 2 r_h level off. So after patience_iterations it
+// goes on only while those pairs still fall, by progress_fraction per progress_window
+// iterations, and never beyond max_iterations. Near the jamming onset the pairs still fall
+// at 20,000 iterations and are gone a few thousand later (a 1002-node RBC at phi 0.485,
+// c* 1.8 r_h: 407 pairs at 20,000, none at 26,875).
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -36,7 +41,10 @@ struct RelaxParams {
   double contact_step_rh = 0.02;
   double max_step_rh = 0.1;  // the soft sphere is singular at d = 0
   double force_tol_rel = 1e-3;
-  int max_iterations = 20000;
+  int patience_iterations = 20000;
+  int progress_window = 10000;
+  double progress_fraction = 0.05;
+  int max_iterations = 200000;
   double skin_rh = 0.3;
   // Forces beyond the pairs and walls (a confining membrane, solver/confinement/), added to
   // f (point order) at the positions x of every iteration; empty: none.

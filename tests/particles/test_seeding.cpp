@@ -96,6 +96,35 @@ TEST(Seeding, RelaxationStopsAtMaxIterations) {
   EXPECT_GT(r.max_force_nN, 0.0);
 }
 
+TEST(Seeding, PastItsPatienceARelaxationGoesOnWhileThePairsFall) {
+  const auto relaxed = [](const RelaxParams& p) {
+    std::vector<Vec3> x = seed_uniform(kCube, 107, 1);
+    return relax(kCube, x, p);
+  };
+  RelaxParams p = paper_relaxation(0.2);
+  const RelaxResult whole = relaxed(p);
+  ASSERT_TRUE(whole.converged);
+  p.patience_iterations = whole.iterations / 4;  // well before the pairs are gone
+  p.progress_window = whole.iterations / 8;
+  const RelaxResult r = relaxed(p);
+  EXPECT_TRUE(r.converged);
+  EXPECT_EQ(r.iterations, whole.iterations);
+}
+
+TEST(Seeding, AJammedRelaxationStopsWhenItsPairsLevelOff) {
+  RelaxParams p = paper_relaxation(0.2);
+  p.patience_iterations = 2000;
+  p.progress_window = 1000;
+  std::vector<Vec3> x =
+      seed_uniform(kWalledCube, particle_count(0.6, kWalledCube.volume_um3(), 0.2), 1);
+  const RelaxResult r = relax(kWalledCube, x, p);
+  EXPECT_FALSE(r.converged);
+  EXPECT_GE(r.iterations, p.patience_iterations);
+  EXPECT_LT(r.iterations, p.max_iterations);
+  EXPECT_EQ(r.iterations % p.progress_window, 0);
+  EXPECT_GT(measure_overlap(kWalledCube, x, 0.2).n_pairs, 0u);
+}
+
 TEST(Measures, OverlapMatchesBruteForce) {
   for (const Domain& box : {kCube, kWalledCube, Domain{Vec3(9, 9, 9), {false, false, false}}})
     for (std::size_t n : {2u, 30u, 300u}) {
