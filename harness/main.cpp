@@ -22,7 +22,7 @@ int usage() {
                "  cytosol validate CASE.json...\n"
                "  cytosol run CASE.json [--tier quick|full] [--out DIR] [--set key=value]... "
                "[--label NAME]\n"
-               "              [--skip-if-unknown] [--quiet] [--resume]\n"
+               "              [--only key=value]... [--skip-if-unknown] [--quiet] [--resume]\n"
                "              [--checkpoint-every-s S] [--checkpoint-every-steps N]\n"
                "  cytosol compare RESULTS_DIR [--cases DIR]\n"
                "  cytosol mesh sphere|rbc [--nodes N] [--radius R_um] --out FILE\n"
@@ -75,7 +75,7 @@ int validate(const std::vector<std::string>& paths) {
   return code;
 }
 
-// --set key=value: the value is read as JSON (numbers, true/false), else as a string.
+// --set and --only key=value: the value is read as JSON (numbers, true/false), else as a string.
 json parse_value(const std::string& text) {
   try {
     return json::parse(text);
@@ -126,11 +126,11 @@ int run(const std::vector<std::string>& args) {
       const double n = interval_option(a, next());
       if (n != std::floor(n) || n > 1e15) throw CaseError(a + ": expected a whole number of steps, got " + args[i]);
       o.checkpoint_every.steps = static_cast<std::int64_t>(n);
-    } else if (a == "--set") {
+    } else if (a == "--set" || a == "--only") {
       const std::string kv = next();
       const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) throw CaseError("--set " + kv + ": expected key=value");
-      o.overrides[kv.substr(0, eq)] = parse_value(kv.substr(eq + 1));
+      if (eq == std::string::npos || eq == 0) throw CaseError(a + " " + kv + ": expected key=value");
+      (a == "--set" ? o.overrides : o.only)[kv.substr(0, eq)] = parse_value(kv.substr(eq + 1));
     } else if (path.empty() && a.rfind("--", 0) != 0) {
       path = a;
     } else {

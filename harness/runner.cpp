@@ -74,6 +74,21 @@ json finished_points(const std::string& file, const CheckpointIdentity& id, cons
 
 int exit_code(Status s) { return s == Status::pass ? 0 : s == Status::error ? 3 : 1; }
 
+// The points --only asks for, or all of them.
+std::vector<json> only_matching(std::vector<json> points, const Case& c, const RunOptions& o) {
+  if (o.only.empty()) return points;
+  if (o.label.empty())
+    throw CaseError("--only runs some of the tier's points: name the result with --label NAME, so "
+                    "that it does not replace the whole tier's");
+  for (const auto& [k, v] : o.only.items())
+    if (!find_key(c.protocol->parameters, k))
+      throw CaseError("--only " + k + ": unknown parameter of protocol " + c.protocol->name);
+  std::erase_if(points, [&](const json& p) { return !point_matches(p, o.only); });
+  if (points.empty())
+    throw CaseError(c.path + ": no point of tier " + o.tier + " matches --only " + o.only.dump());
+  return points;
+}
+
 }  // namespace
 
 std::string commit_id() {
@@ -105,7 +120,7 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
         return 0;
       }
     }
-    points = resolve_points(c, o.tier, o.overrides);
+    points = only_matching(resolve_points(c, o.tier, o.overrides), c, o);
   } catch (const CaseError& e) {
     std::cerr << "cytosol: " << e.what() << "\n";
     return 2;
@@ -116,6 +131,7 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
                  {"commit", commit_id()},  {"date", utc_now()},      {"assumed", c.assumed},
                  {"overrides", o.overrides}};
   if (!o.label.empty()) result["label"] = o.label;
+  if (!o.only.empty()) result["only"] = o.only;
   const std::string base = result_base(o.out_dir, c.name, o.tier, o.label);
   const std::string run_checkpoint = base + ".checkpoint.json";
   const CheckpointIdentity run_id{c.name, fnv1a_hex(json(points).dump()), result["commit"].get<std::string>()};

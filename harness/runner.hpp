@@ -11,7 +11,10 @@ struct RunOptions {
   std::string tier = "quick";
   std::string out_dir = "results";
   json overrides = json::object();  // --set key=value
-  std::string label;                // names a variant: results/<case>.<tier>.<label>.json
+  // --only key=value: runs just the tier's points that match all of them (as a check's `at`
+  // matches); needs a label, so that the partial result does not replace the tier's.
+  json only = json::object();
+  std::string label;  // names a variant: results/<case>.<tier>.<label>.json
   // A case whose protocol lacks a key of `overrides` is not run (status 0) instead of refused:
   // a model change applied to the whole catalogue runs only where the changed effect exists.
   bool skip_if_unknown = false;
