@@ -119,7 +119,7 @@ std::vector<CheckResult> evaluate_checks(const Case& c, const References& refs, 
       if (point_matches(p["parameters"], k.at)) matching.push_back(&p);
     if (matching.empty()) {
       base.status = Status::skip;
-      base.detail = "its point is not part of this tier";
+      base.detail = "no point of this run matches its at (not in this tier, or left out by --only)";
       out.push_back(base);
     } else if (!k.order.empty()) {
       out.push_back(evaluate_order(k, base, matching));

@@ -44,7 +44,7 @@ def check(measure, measured, reference=None, rel=None, abs_=None, bounds=None, a
 
 def skipped(measure, at, reference_name=None, rel=None):
     c = check(measure, None, None, rel=rel, at=at, reference_name=reference_name, status="SKIP")
-    c["detail"] = "its point is not part of this tier"
+    c["detail"] = "no point of this run matches its at (not in this tier, or left out by --only)"
     return c
 
 
