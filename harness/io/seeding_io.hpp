@@ -2,8 +2,8 @@
 // DP seeding files: a relaxed seeding saved for reuse (Section 4, "the resulting equilibrium
 // positions are saved and used later ... as initial seedings"). Plain text:
 //
-//   # cytosol-seeding v2 r_h_um=0.2 phi=0.45 box_um=2,2,2 periodic=1,0,0 seed=42 c_star_um=0.4
-//   n=107 0.8151932519488853 1.0327064097765707 0.2941005389396367
+//   # cytosol-seeding v2 r_h_um=0.2 phi=0.45 box_um=2,2,2 periodic=1,0,0 seed=42 c_star_um=0 n=107
+//   0.8151932519488853 1.0327064097765707 0.2941005389396367
 //   ...                                   (n lines of x y z in um)
 //
 // c_star_um is the cutoff of the membrane repulsion the DPs were relaxed against (0: none).
