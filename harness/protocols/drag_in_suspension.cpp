@@ -19,6 +19,13 @@ namespace {
 PointOutcome run(const Params& p, Progress& progress) {
   const double L = p.num("box_um"), R = p.num("sphere_radius_um"), F = p.num("force_nN");
   const double eta0 = p.num("viscosity_mPas");
+  // Checked before the empty box runs: the window's samples fill the blocks and two halves.
+  const std::int64_t samples = p.integer("average_steps") / p.integer("sample_every");
+  const int blocks = p.integer("blocks");
+  if (samples < std::max(2, blocks))
+    throw BadInput("average_steps / sample_every leaves " + std::to_string(samples) +
+                   " samples in the window, fewer than blocks = " + std::to_string(blocks) +
+                   " (and 2): lengthen average_steps or shorten sample_every");
 
   // The boundary correction at this R / L: the empty box at the same grid, L and R.
   const EmptyBoxDrag empty = drag_in_empty_box(p, progress);
@@ -52,7 +59,6 @@ PointOutcome run(const Params& p, Progress& progress) {
   // (the suspension's start-up, or DPs jamming ahead of the pole) is not terminal.
   const auto [v_first, v_second] = half_means(v);
   const double x_end_um = node_centroid(nodes.x).x();
-  const int blocks = p.integer("blocks");
   const auto [v_mean, v_err] = block_mean(v, blocks);
   const auto [shear_mean, shear_err] = block_mean(shear, blocks);
   const double v_corr = corrected_velocity(correction, v_mean, R / L);
