@@ -92,7 +92,10 @@ json PointCheckpoint::resume(Scene& scene, std::string_view stage) {
 void PointCheckpoint::boundary(const Scene& scene, std::string_view stage, const json& loop_state) {
   if (path_.empty()) return;
   const auto now = Clock::now();
-  const bool by_steps = every_.steps > 0 && scene.world.step - last_save_step_ >= every_.steps;
+  // A protocol's next scene (drag_in_suspension's, after its empty box) counts from its step 0.
+  const std::int64_t since =
+      scene.world.step >= last_save_step_ ? scene.world.step - last_save_step_ : scene.world.step;
+  const bool by_steps = every_.steps > 0 && since >= every_.steps;
   const bool by_wall =
       every_.wall_s > 0 && std::chrono::duration<double>(now - last_save_).count() >= every_.wall_s;
   if (!by_steps && !by_wall) return;

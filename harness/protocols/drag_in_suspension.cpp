@@ -6,6 +6,7 @@
 // grid, L and R (its v / v_inf is the correction at this R / L, exactly).
 #include <algorithm>
 
+#include "harness/checkpoint.hpp"
 #include "harness/measure/block_mean.hpp"
 #include "harness/measure/boundary_correction.hpp"
 #include "harness/measure/pole_shear_rate.hpp"
@@ -27,10 +28,21 @@ PointOutcome run(const Params& p, Progress& progress) {
                    " samples in the window, fewer than blocks = " + std::to_string(blocks) +
                    " (and 2): lengthen average_steps or shorten sample_every");
 
-  // The boundary correction at this R / L: the empty box at the same grid, L and R.
-  const EmptyBoxDrag empty = drag_in_empty_box(p, progress);
-  const BoundaryCorrection correction =
-      fit_boundary_correction({R / L}, {empty.v_term_um_us / empty.v_inf_um_us});
+  // The empty box's outcome; a suspension checkpoint carries it, so a run resumed in the
+  // suspension does not run the empty box again.
+  json empty;
+  PointCheckpoint& cp = progress.checkpoint();
+  if (cp.pending_stage() != "suspension") {
+    const EmptyBoxDrag e = drag_in_empty_box(p, progress);
+    double cost_s = 0;
+    for (const auto& [effect, effect_s] : e.by_effect_s) cost_s += effect_s;
+    empty = {{"v_term_um_us", e.v_term_um_us},
+             {"v_inf_um_us", e.v_inf_um_us},
+             {"steps", e.steady.steps},
+             {"converged", e.steady.converged},
+             {"fluid_node_updates", e.fluid_node_updates},
+             {"cost_s", cost_s}};
+  }
 
   Scene scene;
   DraggedSphere d = add_dragged_sphere(scene, p);
@@ -40,21 +52,43 @@ PointOutcome run(const Params& p, Progress& progress) {
   const PointSet& nodes = scene.world.points[d.sphere.set];
   const std::int64_t warmup = p.integer("warmup_steps"), average = p.integer("average_steps"),
                      every = p.integer("sample_every");
-  progress.begin(warmup + average);
-  const double x_start_um = node_centroid(nodes.x).x();
+  double x_start_um = node_centroid(nodes.x).x();
   std::size_t leaks = dps.confinement->leaks(scene.world);
   std::vector<double> t_us, v_mm_s, v, shear;
-  for (std::int64_t s = 0; s < warmup + average; s += every) {
+  std::int64_t s = 0;
+  if (const json loop = cp.resume(scene, "suspension"); !loop.is_null()) {
+    empty = loop.at("empty_box");
+    loop.at("s").get_to(s), loop.at("x_start_um").get_to(x_start_um),
+        loop.at("leaks").get_to(leaks);
+    loop.at("t_us").get_to(t_us), loop.at("v_mm_s").get_to(v_mm_s);
+    loop.at("v").get_to(v), loop.at("shear").get_to(shear);
+  }
+  progress.begin(warmup + average);
+  for (; s < warmup + average; s += every) {
     scene.run(every);
     progress.update(s + every);
     leaks = std::max(leaks, dps.confinement->leaks(scene.world));
     t_us.push_back(scene.world.time_us());
     v_mm_s.push_back(mean_velocity_x(nodes) * 1e3);
-    if (s + every <= warmup) continue;
-    v.push_back(mean_velocity_x(nodes));
-    shear.push_back(pole_shear_rate_per_us(*d.fluid, d.fluid_setup.units, node_centroid(nodes.x), R,
-                                           p.num("pole_from_um"), p.num("pole_to_um")));
+    if (s + every > warmup) {
+      v.push_back(mean_velocity_x(nodes));
+      shear.push_back(pole_shear_rate_per_us(*d.fluid, d.fluid_setup.units, node_centroid(nodes.x),
+                                             R, p.num("pole_from_um"), p.num("pole_to_um")));
+    }
+    cp.boundary(scene, "suspension",
+                {{"empty_box", empty},
+                 {"s", s + every},
+                 {"x_start_um", x_start_um},
+                 {"leaks", leaks},
+                 {"t_us", t_us},
+                 {"v_mm_s", v_mm_s},
+                 {"v", v},
+                 {"shear", shear}});
   }
+  // The boundary correction at this R / L: the empty box at the same grid, L and R.
+  const double v_term = empty.at("v_term_um_us").get<double>();
+  const BoundaryCorrection correction =
+      fit_boundary_correction({R / L}, {v_term / empty.at("v_inf_um_us").get<double>()});
   // The sphere travels towards the +x wall; a velocity still falling over the window
   // (the suspension's start-up, or DPs jamming ahead of the pole) is not terminal.
   const auto [v_first, v_second] = half_means(v);
@@ -67,10 +101,11 @@ PointOutcome run(const Params& p, Progress& progress) {
 
   PointOutcome out;
   out.effects = scene.effect_names();
-  out.steps = warmup + average + empty.steady.steps;
-  out.fluid_node_updates = double(d.fluid->nodes()) * (warmup + average) + empty.fluid_node_updates;
+  out.steps = warmup + average + empty.at("steps").get<std::int64_t>();
+  out.fluid_node_updates =
+      double(d.fluid->nodes()) * (warmup + average) + empty.at("fluid_node_updates").get<double>();
   out.by_effect_s = scene.cost_by_effect_s();
-  for (const auto& [effect, s] : empty.by_effect_s) out.by_effect_s["empty_box_reference"] += s;
+  out.by_effect_s["empty_box_reference"] = empty.at("cost_s").get<double>();
   out.measured["viscosity_mPas"] = eta;
   out.measured["viscosity_mPas_stderr"] = eta * v_err / v_mean;
   out.measured["relative_viscosity"] = eta / eta0;
@@ -80,8 +115,8 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["velocity_drift_rel"] = (v_second - v_first) / v_mean;
   out.measured["travel_um"] = x_end_um - x_start_um;
   out.measured["pole_to_wall_um"] = L - R - x_end_um;
-  out.measured["empty_box_velocity_mm_s"] = empty.v_term_um_us * 1e3;
-  out.measured["empty_box_converged"] = empty.steady.converged ? 1.0 : 0.0;
+  out.measured["empty_box_velocity_mm_s"] = v_term * 1e3;
+  out.measured["empty_box_converged"] = empty.at("converged").get<bool>() ? 1.0 : 0.0;
   out.measured["velocity_ratio"] = velocity_ratio(correction, R / L);
   out.measured["correction_a"] = correction.a;
   out.measured["R_over_L"] = R / L;

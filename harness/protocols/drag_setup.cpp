@@ -122,10 +122,16 @@ EmptyBoxDrag drag_in_empty_box(const Params& p, Progress& progress) {
     return v;
   };
   const Vec3 x0 = node_centroid(nodes.x);
+  // The 100 um box takes up to an hour to reach v_term: checkpointed, with its series.
+  auto save = [&] { return json{{"t_us", out.t_us}, {"v_mm_s", out.v_mm_s}}; };
+  auto load = [&](const json& j) {
+    j.at("t_us").get_to(out.t_us), j.at("v_mm_s").get_to(out.v_mm_s);
+  };
+  const SteadyCheckpoint checkpoint("empty_box", save, load);
   out.steady = run_to_steady(scene, probe,
                              {p.integer("check_every"), p.num("steady_tol"), 0.0,
                               p.integer("min_steps"), p.integer("max_steps")},
-                             progress);
+                             progress, checkpoint);
   out.v_term_um_us = mean_velocity_x(nodes);
   out.v_inf_um_us =
       stokes_velocity_um_us(p.num("force_nN"), p.num("viscosity_mPas"), p.num("sphere_radius_um"));

@@ -2,13 +2,18 @@
 // gives the measured values and series of an uninterrupted run bit for bit (one OpenMP
 // thread: the kernels are deterministic for a fixed thread count). Once inside a point
 // (the scene's checkpoint) and once between the points of a sweep (the run's checkpoint).
+// And in each of the two scenes of the drag in a suspension: its empty box, and the
+// suspension, whose checkpoint carries the empty box's outcome (to round-off: a scene with
+// DPs rebuilds its neighbour list on resume).
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -84,12 +89,36 @@ std::string read_text(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-void expect_same_points(const json& a, const json& b) {
+// Numbers equal to `rel` of their size, in the same JSON shape.
+void expect_close(const json& a, const json& b, double rel, const std::string& where) {
+  ASSERT_EQ(a.type(), b.type()) << where;
+  if (a.is_number()) {
+    const double x = a.get<double>(), y = b.get<double>();
+    EXPECT_LE(std::abs(x - y), rel * std::max(std::abs(x), std::abs(y)))
+        << where << ": " << x << " vs " << y;
+  } else if (a.is_structured()) {
+    ASSERT_EQ(a.size(), b.size()) << where;
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      const std::string at = a.is_object() ? it.key() : std::to_string(it - a.begin());
+      expect_close(*it, a.is_object() ? b.at(it.key()) : b.at(it - a.begin()), rel,
+                   where + "/" + at);
+    }
+  } else {
+    EXPECT_EQ(a, b) << where;
+  }
+}
+
+// rel 0: bit for bit (JSON doubles round-trip exactly, so equal dumps are equal bits).
+void expect_same_points(const json& a, const json& b, double rel) {
   ASSERT_EQ(a.at("points").size(), b.at("points").size());
   for (std::size_t i = 0; i < a["points"].size(); ++i) {
-    // JSON doubles round-trip exactly, so equal dumps are equal bits.
-    EXPECT_EQ(a["points"][i]["measured"].dump(), b["points"][i]["measured"].dump()) << "point " << i;
-    EXPECT_EQ(a["points"][i]["series"].dump(), b["points"][i]["series"].dump()) << "point " << i;
+    for (const char* part : {"measured", "series"}) {
+      const json &x = a["points"][i][part], &y = b["points"][i][part];
+      if (rel == 0)
+        EXPECT_EQ(x.dump(), y.dump()) << "point " << i;
+      else
+        expect_close(x, y, rel, "point " + std::to_string(i) + "/" + part);
+    }
   }
   EXPECT_EQ(a["status"], b["status"]);
 }
@@ -104,22 +133,23 @@ class KillAndResume : public ::testing::Test {
     if (!HasFailure()) fs::remove_all(dir_);
   }
   // Runs `case_path` whole, then again killed as soon as `kept` (a checkpoint beside the
-  // result) is written and resumed; expects the same points and `resumed_says` on stderr.
+  // result) is written and resumed; expects the same points (to `rel`, 0: bit for bit) and
+  // `resumed_says` on stderr.
   void kill_and_resume(const std::string& case_path, const std::string& kept,
-                       const std::vector<std::string>& every, const std::string& resumed_says) {
+                       const std::vector<std::string>& every, const std::string& resumed_says,
+                       const std::string& result = "long_run_drift.quick.json", double rel = 0) {
     ASSERT_LE(run(case_path, dir_ / "whole"), 1);
     const pid_t pid = start(case_path, dir_ / "cut", every);
     ASSERT_TRUE(kill_when_written(pid, dir_ / "cut" / kept)) << "the run ended before writing " << kept;
-    ASSERT_FALSE(fs::exists(dir_ / "cut" / kResult));
+    ASSERT_FALSE(fs::exists(dir_ / "cut" / result));
     std::vector<std::string> resume = every;
     resume.push_back("--resume");
     ASSERT_LE(run(case_path, dir_ / "cut", resume), 1);
     const std::string log = read_text(dir_ / "cut.log");
     EXPECT_NE(log.find(resumed_says), std::string::npos) << log;
-    expect_same_points(read_json(dir_ / "whole" / kResult), read_json(dir_ / "cut" / kResult));
+    expect_same_points(read_json(dir_ / "whole" / result), read_json(dir_ / "cut" / result), rel);
     EXPECT_FALSE(fs::exists(dir_ / "cut" / kept));
   }
-  static constexpr const char* kResult = "long_run_drift.quick.json";
   fs::path dir_;
 };
 
@@ -138,6 +168,43 @@ TEST_F(KillAndResume, BetweenPointsSkipsTheFinishedOnes) {
   std::ofstream(sweep) << c.dump(1);
   kill_and_resume(sweep, "long_run_drift.quick.checkpoint.json", {"--checkpoint-every-s", "0"},
                   "points already finished");
+}
+
+// drag_in_suspension in a 12 um box (1,534 DPs): an empty box of 300 steps, then 600 in
+// the suspension. Written beside the test's output, named as the case. Resumed in the
+// suspension, its DPs' neighbour list is rebuilt, so the run continues to round-off, not
+// bit for bit (docs/solver.md): kDragRel.
+constexpr double kDragRel = 1e-9;
+std::string tiny_drag_case(const fs::path& dir) {
+  json c = read_json(std::string(CYTOSOL_SOURCE_DIR) + "/cases/drag_in_suspension.json");
+  c["tiers"]["quick"] = {{"parameters",
+                          {{"box_um", 12},
+                           {"warmup_steps", 200},
+                           {"average_steps", 400},
+                           {"sample_every", 50},
+                           {"blocks", 4},
+                           {"min_steps", 300},
+                           {"max_steps", 300},
+                           {"check_every", 100}}},
+                         {"sweep", {{"phi", {0.5}}}}};
+  fs::create_directories(dir);
+  const std::string path = (dir / "drag_in_suspension.json").string();
+  std::ofstream(path) << c.dump(1);
+  return path;
+}
+
+TEST_F(KillAndResume, DragKilledInItsEmptyBoxGivesTheUninterruptedResult) {
+  // The first save, at step 100, is the empty box's.
+  kill_and_resume(tiny_drag_case(dir_), "drag_in_suspension.quick.point0.ckpt",
+                  {"--checkpoint-every-steps", "100"}, "(empty_box)",
+                  "drag_in_suspension.quick.json");
+}
+
+TEST_F(KillAndResume, DragKilledInTheSuspensionResumesWithTheEmptyBoxsOutcome) {
+  // The empty box's 300 steps never reach a save; the first is the suspension's, at step 400.
+  kill_and_resume(tiny_drag_case(dir_), "drag_in_suspension.quick.point0.ckpt",
+                  {"--checkpoint-every-steps", "400"}, "(suspension)",
+                  "drag_in_suspension.quick.json", kDragRel);
 }
 
 TEST_F(KillAndResume, AForeignCheckpointIsRefusedWithExitTwo) {
