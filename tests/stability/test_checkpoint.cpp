@@ -114,6 +114,22 @@ TEST_F(PointCheckpointFile, ResumesTheSavedStageOnce) {
   EXPECT_TRUE(cp.resume(*s, "drift").is_null());
 }
 
+TEST_F(PointCheckpointFile, ASecondSceneCountsItsStepsFromZero) {
+  // drag_in_suspension's suspension follows its empty box, whose last save was at a later step.
+  PointCheckpoint cp(path_, id_, {.wall_s = 0, .steps = 10}, false);
+  auto first = launched_sphere();
+  first->run(30);
+  cp.boundary(*first, "empty_box", {});
+  ASSERT_EQ(cp.saves(), 1);
+  auto second = launched_sphere();
+  second->run(5);
+  cp.boundary(*second, "suspension", {});
+  EXPECT_EQ(cp.saves(), 1);
+  second->run(5);
+  cp.boundary(*second, "suspension", {});
+  EXPECT_EQ(cp.saves(), 2);
+}
+
 TEST_F(PointCheckpointFile, RefusesAnotherRunsCheckpoint) {
   EXPECT_NE(refusal({"case", "fedcba9876543210", "abc"}).find("checkpoint parameters_hash is"), std::string::npos);
   EXPECT_NE(refusal({"other", "0123456789abcdef", "abc"}).find("checkpoint case is"), std::string::npos);
