@@ -122,7 +122,7 @@ EmptyBoxDrag drag_in_empty_box(const Params& p, Progress& progress) {
     return v;
   };
   const Vec3 x0 = node_centroid(nodes.x);
-  // The 100 um box takes up to an hour to reach v_term: checkpointed, with its series.
+  // Checkpointed with its series: the Stokes sweep's L = 200 box runs over an hour.
   auto save = [&] { return json{{"t_us", out.t_us}, {"v_mm_s", out.v_mm_s}}; };
   auto load = [&](const json& j) {
     j.at("t_us").get_to(out.t_us), j.at("v_mm_s").get_to(out.v_mm_s);
