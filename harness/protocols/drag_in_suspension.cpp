@@ -5,11 +5,14 @@
 // correction comes from the same sphere in the same box without DPs, run first at the same
 // grid, L and R (its v / v_inf is the correction at this R / L, exactly).
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "harness/checkpoint.hpp"
 #include "harness/measure/block_mean.hpp"
 #include "harness/measure/boundary_correction.hpp"
 #include "harness/measure/pole_shear_rate.hpp"
+#include "harness/measure/suspension_near_sphere.hpp"
 #include "harness/protocols/drag_setup.hpp"
 #include "harness/protocols/registry.hpp"
 #include "solver/mesh/measures.hpp"
@@ -54,14 +57,14 @@ PointOutcome run(const Params& p, Progress& progress) {
                      every = p.integer("sample_every");
   double x_start_um = node_centroid(nodes.x).x();
   std::size_t leaks = dps.confinement->leaks(scene.world);
-  std::vector<double> t_us, v_mm_s, v, shear;
+  std::vector<double> t_us, v_mm_s, v, shear, lag;
   std::int64_t s = 0;
   if (const json loop = cp.resume(scene, "suspension"); !loop.is_null()) {
     empty = loop.at("empty_box");
     loop.at("s").get_to(s), loop.at("x_start_um").get_to(x_start_um),
         loop.at("leaks").get_to(leaks);
     loop.at("t_us").get_to(t_us), loop.at("v_mm_s").get_to(v_mm_s);
-    loop.at("v").get_to(v), loop.at("shear").get_to(shear);
+    loop.at("v").get_to(v), loop.at("shear").get_to(shear), loop.at("lag").get_to(lag);
   }
   progress.begin(warmup + average);
   for (; s < warmup + average; s += every) {
@@ -74,6 +77,9 @@ PointOutcome run(const Params& p, Progress& progress) {
       v.push_back(mean_velocity_x(nodes));
       shear.push_back(pole_shear_rate_per_us(*d.fluid, d.fluid_setup.units, node_centroid(nodes.x),
                                              R, p.num("pole_from_um"), p.num("pole_to_um")));
+      lag.push_back(dp_lag_near_sphere(*d.fluid, d.fluid_setup.units,
+                                       scene.world.points[dps.dp_set], node_centroid(nodes.x), R,
+                                       p.num("near_sphere_um")));
     }
     cp.boundary(scene, "suspension",
                 {{"empty_box", empty},
@@ -83,7 +89,8 @@ PointOutcome run(const Params& p, Progress& progress) {
                  {"t_us", t_us},
                  {"v_mm_s", v_mm_s},
                  {"v", v},
-                 {"shear", shear}});
+                 {"shear", shear},
+                 {"lag", lag}});
   }
   // The boundary correction at this R / L: the empty box at the same grid, L and R.
   const double v_term = empty.at("v_term_um_us").get<double>();
@@ -95,6 +102,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   const double x_end_um = node_centroid(nodes.x).x();
   const auto [v_mean, v_err] = block_mean(v, blocks);
   const auto [shear_mean, shear_err] = block_mean(shear, blocks);
+  const auto [lag_mean, lag_err] = block_mean(lag, blocks);
   const double v_corr = corrected_velocity(correction, v_mean, R / L);
   const double eta = stokes_viscosity_mPas(F, R, v_corr);
   const std::size_t n_dp = scene.world.points[dps.dp_set].size();
@@ -123,6 +131,8 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["shear_rate_s"] = shear_mean * 1e6;
   out.measured["shear_rate_s_stderr"] = shear_err * 1e6;
   out.measured["shear_rate_gap_s"] = v_corr / (0.5 * L - R) * 1e6;
+  out.measured["dp_lag"] = lag_mean;
+  out.measured["dp_lag_stderr"] = lag_err;
   out.measured["leaks"] = double(leaks);
   out.measured["n_particles"] = double(n_dp);
   out.measured["phi_suspension"] = dps.phi;
@@ -130,7 +140,19 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["relax_converged"] = dps.relaxed.converged ? 1.0 : 0.0;
   out.measured["coupling_gamma_fg_us"] = d.sphere.gamma;
   out.measured["dp_coupling_gamma_fg_us"] = dps.dp_gamma_fg_us;
-  out.series = {{"t_us", t_us}, {"v_mm_s", v_mm_s}};
+  // The DP density against the distance from the surface, at the end of the run.
+  const double bin_um = p.num("near_sphere_bin_um");
+  const int bins = std::max(1, int(std::lround(p.num("near_sphere_um") / bin_um)));
+  std::vector<double> s_um;
+  for (int i = 0; i < bins; ++i) s_um.push_back((i + 0.5) * bin_um);
+  const double n_mean_per_um3 =
+      dps.phi / (4.0 / 3.0 * std::numbers::pi * std::pow(p.num("r_h_um"), 3));
+  out.series = {{"t_us", t_us},
+                {"v_mm_s", v_mm_s},
+                {"near_sphere_s_um", s_um},
+                {"dp_density_rel",
+                 dp_density_near_sphere(scene.world.points[dps.dp_set], node_centroid(nodes.x), R,
+                                        bin_um, bins, n_mean_per_um3)}};
   return out;
 }
 
@@ -148,15 +170,20 @@ ProtocolSpec drag_in_suspension_protocol() {
                            membrane_parameters(paper_sphere_params(), "sphere")),
                     drag_parameters()),
              steady_parameters()),
-      concat(suspension_parameters(),
-             {
-                 integer("warmup_steps", 5000, "steps in the suspension before averaging", 0, 1e9),
-                 integer("average_steps", 10000, "steps averaged over", 1, 1e9),
-                 integer("sample_every", 100, "steps between samples of velocity and shear", 1, 1e9),
-                 integer("blocks", 10, "blocks of the standard errors", 2, 1e6),
-                 number("pole_from_um", "um", 1.0, "shear-rate window beyond the surface: start", 0, 1e3),
-                 positive("pole_to_um", "um", 3.0, "shear-rate window beyond the surface: end", 1e3),
-             }));
+      concat(
+          suspension_parameters(),
+          {
+              integer("warmup_steps", 5000, "steps in the suspension before averaging", 0, 1e9),
+              integer("average_steps", 10000, "steps averaged over", 1, 1e9),
+              integer("sample_every", 100, "steps between samples of velocity and shear", 1, 1e9),
+              integer("blocks", 10, "blocks of the standard errors", 2, 1e6),
+              positive("near_sphere_um", "um", 3.0,
+                       "DPs within this of the surface give dp_lag and the density profile", 1e3),
+              positive("near_sphere_bin_um", "um", 0.25, "shell width of the density profile", 1e3),
+              number("pole_from_um", "um", 1.0, "shear-rate window beyond the surface: start", 0,
+                     1e3),
+              positive("pole_to_um", "um", 3.0, "shear-rate window beyond the surface: end", 1e3),
+          }));
   s.required_effects = {"fluid", "walls", "membrane", "particles", "confinement", "coupling",
                         "external"};
   s.measures = {
@@ -165,16 +192,23 @@ ProtocolSpec drag_in_suspension_protocol() {
       {"viscosity_uncorrected_mPas", "mPa s", "F / (6 pi R v), the box's walls not corrected for"},
       {"velocity_mm_s", "mm/s", "sphere velocity along the force, mean over the averaging"},
       {"velocity_corrected_mm_s", "mm/s", "that velocity over the empty box's v_term / v_inf"},
-      {"velocity_drift_rel", "", "mean velocity of the averaging window's second half minus its first half's, over the mean: near 0 when terminal"},
-      {"travel_um", "um", "the sphere centroid's travel along the force over the run in the suspension"},
+      {"velocity_drift_rel", "",
+       "mean velocity of the averaging window's second half minus its first half's, over the mean: "
+       "near 0 when terminal"},
+      {"travel_um", "um",
+       "the sphere centroid's travel along the force over the run in the suspension"},
       {"pole_to_wall_um", "um", "gap from the sphere's front pole to the +x wall at the end"},
       {"empty_box_velocity_mm_s", "mm/s", "terminal velocity in the same box without DPs"},
       {"empty_box_converged", "", "1 when the empty box met the terminal-velocity criterion"},
       {"velocity_ratio", "", "the empty box's v_term / v_inf: the boundary correction at R/L"},
       {"correction_a", "", "a of v/v_inf = 1 - a R/L at this R/L"},
       {"R_over_L", "", "sphere radius over box side"},
-      {"shear_rate_s", "1/s", "-du_x/ds beyond the four poles (harness/measure/pole_shear_rate.hpp)"},
+      {"shear_rate_s", "1/s",
+       "-du_x/ds beyond the four poles (harness/measure/pole_shear_rate.hpp)"},
       {"shear_rate_gap_s", "1/s", "v_corrected / (L/2 - R): the mean gradient from pole to wall"},
+      {"dp_lag", "",
+       "1 - (DPs' x-velocity) / (fluid's at the DPs), within near_sphere_um of the surface: 0 when "
+       "they follow the fluid (harness/measure/suspension_near_sphere.hpp)"},
       {"leaks", "", "most DPs inside the sphere at any sample (outer confinement)"},
       {"n_particles", "", "DPs in the box"},
       {"phi_suspension", "", "DP volume over the box volume outside the sphere"},

@@ -30,7 +30,12 @@ std::vector<KeySpec> steady_parameters() {
 
 std::vector<KeySpec> suspension_parameters() {
   return concat(dp_parameters({.phi = 0.5, .r_h_um = 0.5, .gamma_dpd = 3.0}),
-                {integer("relax_max_iterations", 20000, "cap on the seeding's relaxation", 0, 1e9)});
+                {integer("relax_max_iterations", 20000, "cap on the seeding's relaxation", 0, 1e9),
+                 positive("outer_c_star_r_h", "r_h", confinement::outer_confinement(1.0).c_star_um,
+                          "cutoff c* of the outer DP-sphere repulsion in units of r_h (Table A4: "
+                          "1.25): the DP-free layer around the sphere; the sphere's edge rule "
+                          "bounds it below",
+                          100.0)});
 }
 
 DraggedSphere add_dragged_sphere(Scene& scene, const Params& p) {
@@ -86,7 +91,8 @@ std::vector<Vec3> seed_around_sphere(const Domain& box, const PointSet& sphere,
 
 SphereInSuspension add_suspension_around_sphere(Scene& scene, DraggedSphere& d, const Params& p) {
   const double r_h = p.num("r_h_um");
-  const auto outer = confinement::outer_confinement(r_h);
+  auto outer = confinement::outer_confinement(r_h);
+  outer.c_star_um = p.num("outer_c_star_r_h") * r_h;
   SphereInSuspension s;
   s.dp_set = scene.world.points.size();
   scene.world.points.push_back(make_dp_set(
