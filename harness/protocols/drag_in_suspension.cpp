@@ -6,7 +6,6 @@
 // grid, L and R (its v / v_inf is the correction at this R / L, exactly).
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "harness/checkpoint.hpp"
 #include "harness/measure/block_mean.hpp"
@@ -58,6 +57,10 @@ PointOutcome run(const Params& p, Progress& progress) {
   double x_start_um = node_centroid(nodes.x).x();
   std::size_t leaks = dps.confinement->leaks(scene.world);
   std::vector<double> t_us, v_mm_s, v, shear, lag;
+  // The DP density against the distance from the surface, summed over the window's samples.
+  const double bin_um = p.num("near_sphere_bin_um");
+  const int bins = std::max(1, int(std::lround(p.num("near_sphere_um") / bin_um)));
+  std::vector<double> density(bins, 0.0);
   std::int64_t s = 0;
   if (const json loop = cp.resume(scene, "suspension"); !loop.is_null()) {
     empty = loop.at("empty_box");
@@ -65,6 +68,7 @@ PointOutcome run(const Params& p, Progress& progress) {
         loop.at("leaks").get_to(leaks);
     loop.at("t_us").get_to(t_us), loop.at("v_mm_s").get_to(v_mm_s);
     loop.at("v").get_to(v), loop.at("shear").get_to(shear), loop.at("lag").get_to(lag);
+    loop.at("density").get_to(density);
   }
   progress.begin(warmup + average);
   for (; s < warmup + average; s += every) {
@@ -80,6 +84,9 @@ PointOutcome run(const Params& p, Progress& progress) {
       lag.push_back(dp_lag_near_sphere(*d.fluid, d.fluid_setup.units,
                                        scene.world.points[dps.dp_set], node_centroid(nodes.x), R,
                                        p.num("near_sphere_um")));
+      const auto now = dp_density_near_sphere(
+          scene.world.points[dps.dp_set], node_centroid(nodes.x), R, bin_um, bins, dps.n_per_um3);
+      for (int i = 0; i < bins; ++i) density[i] += now[i];
     }
     cp.boundary(scene, "suspension",
                 {{"empty_box", empty},
@@ -90,7 +97,8 @@ PointOutcome run(const Params& p, Progress& progress) {
                  {"v_mm_s", v_mm_s},
                  {"v", v},
                  {"shear", shear},
-                 {"lag", lag}});
+                 {"lag", lag},
+                 {"density", density}});
   }
   // The boundary correction at this R / L: the empty box at the same grid, L and R.
   const double v_term = empty.at("v_term_um_us").get<double>();
@@ -140,19 +148,11 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["relax_converged"] = dps.relaxed.converged ? 1.0 : 0.0;
   out.measured["coupling_gamma_fg_us"] = d.sphere.gamma;
   out.measured["dp_coupling_gamma_fg_us"] = dps.dp_gamma_fg_us;
-  // The DP density against the distance from the surface, at the end of the run.
-  const double bin_um = p.num("near_sphere_bin_um");
-  const int bins = std::max(1, int(std::lround(p.num("near_sphere_um") / bin_um)));
   std::vector<double> s_um;
   for (int i = 0; i < bins; ++i) s_um.push_back((i + 0.5) * bin_um);
-  const double n_mean_per_um3 =
-      dps.phi / (4.0 / 3.0 * std::numbers::pi * std::pow(p.num("r_h_um"), 3));
-  out.series = {{"t_us", t_us},
-                {"v_mm_s", v_mm_s},
-                {"near_sphere_s_um", s_um},
-                {"dp_density_rel",
-                 dp_density_near_sphere(scene.world.points[dps.dp_set], node_centroid(nodes.x), R,
-                                        bin_um, bins, n_mean_per_um3)}};
+  for (double& n : density) n /= double(v.size());
+  out.series = {
+      {"t_us", t_us}, {"v_mm_s", v_mm_s}, {"near_sphere_s_um", s_um}, {"dp_density_rel", density}};
   return out;
 }
 

@@ -104,8 +104,10 @@ SphereInSuspension add_suspension_around_sphere(Scene& scene, DraggedSphere& d, 
   s.dp_gamma_fg_us = dp_coupling_gamma(p);
   d.coupling->couple(s.dp_set, s.dp_gamma_fg_us, dp_coupling_implicit(p));
   const double R = p.num("sphere_radius_um");
-  s.phi = double(scene.world.points[s.dp_set].size()) * ball_volume_um3(r_h) /
-          (scene.world.domain.volume_um3() - ball_volume_um3(R));
+  const double n = double(scene.world.points[s.dp_set].size()),
+               outside_um3 = scene.world.domain.volume_um3() - ball_volume_um3(R);
+  s.n_per_um3 = n / outside_um3;
+  s.phi = n * ball_volume_um3(r_h) / outside_um3;
   return s;
 }
 

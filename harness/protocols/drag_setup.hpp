@@ -49,6 +49,7 @@ struct SphereInSuspension {
   confinement::ConfinementEffect* confinement = nullptr;
   double dp_gamma_fg_us = 0.0;
   double phi = 0.0;  // DP volume over the box volume outside the sphere
+  double n_per_um3 = 0.0;  // DPs per volume outside the sphere
 };
 SphereInSuspension add_suspension_around_sphere(Scene& scene, DraggedSphere& sphere,
                                                 const Params& p);
