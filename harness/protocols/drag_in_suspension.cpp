@@ -78,14 +78,14 @@ PointOutcome run(const Params& p, Progress& progress) {
     t_us.push_back(scene.world.time_us());
     v_mm_s.push_back(mean_velocity_x(nodes) * 1e3);
     if (s + every > warmup) {
+      const Vec3 centre = node_centroid(nodes.x);
+      const PointSet& dp = scene.world.points[dps.dp_set];
       v.push_back(mean_velocity_x(nodes));
-      shear.push_back(pole_shear_rate_per_us(*d.fluid, d.fluid_setup.units, node_centroid(nodes.x),
-                                             R, p.num("pole_from_um"), p.num("pole_to_um")));
-      lag.push_back(dp_lag_near_sphere(*d.fluid, d.fluid_setup.units,
-                                       scene.world.points[dps.dp_set], node_centroid(nodes.x), R,
+      shear.push_back(pole_shear_rate_per_us(*d.fluid, d.fluid_setup.units, centre, R,
+                                             p.num("pole_from_um"), p.num("pole_to_um")));
+      lag.push_back(dp_lag_near_sphere(*d.fluid, d.fluid_setup.units, dp, centre, R,
                                        p.num("near_sphere_um")));
-      const auto now = dp_density_near_sphere(
-          scene.world.points[dps.dp_set], node_centroid(nodes.x), R, bin_um, bins, dps.n_per_um3);
+      const auto now = dp_density_near_sphere(dp, centre, R, bin_um, bins, dps.n_per_um3);
       for (int i = 0; i < bins; ++i) density[i] += now[i];
     }
     cp.boundary(scene, "suspension",
