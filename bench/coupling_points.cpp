@@ -9,9 +9,9 @@
 #include <omp.h>
 
 #include <cmath>
-#include <numbers>
 #include <random>
 
+#include "solver/core/ball.hpp"
 #include "solver/coupling/friction_coupling.hpp"
 #include "solver/membrane/cell_points.hpp"
 #include "solver/mesh/make_rbc.hpp"
@@ -75,7 +75,7 @@ BENCHMARK(BM_CouplingCells)->RangeMultiplier(10)->Range(1, 1000)->Unit(benchmark
 
 void BM_CouplingSuspension(benchmark::State& state, bool implicit) {
   constexpr double r_h = 0.5, phi = 0.5;
-  const double side = std::cbrt(state.range(0) * 4.0 / 3.0 * std::numbers::pi * r_h * r_h * r_h / phi);
+  const double side = std::cbrt(state.range(0) * ball_volume(r_h) / phi);
   PointSet dps;
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> at(0.0, std::ceil(side));

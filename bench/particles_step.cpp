@@ -9,9 +9,9 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <numbers>
 #include <random>
 
+#include "solver/core/ball.hpp"
 #include "solver/particles/particle_effect.hpp"
 #include "solver/particles/seeding.hpp"
 #include "solver/scene/scene.hpp"
@@ -24,7 +24,7 @@ using namespace cytosol::particles;
 constexpr double kRh = 0.5, kPhi = 0.5, kGamma = 3.0;
 
 Domain cube_for(std::int64_t n) {
-  const double v_dp = 4.0 / 3.0 * std::numbers::pi * kRh * kRh * kRh;
+  const double v_dp = ball_volume(kRh);
   return Domain{Vec3::Constant(std::cbrt(static_cast<double>(n) * v_dp / kPhi)),
                 {true, true, true}};
 }

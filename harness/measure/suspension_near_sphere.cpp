@@ -3,25 +3,24 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
+
+#include "harness/measure/fluid_at_points.hpp"
+#include "solver/core/ball.hpp"
 
 namespace cytosol::harness {
 
 double dp_lag_near_sphere(const Fluid& fluid, const LatticeUnits& units, const PointSet& dps,
                           const Vec3& centre_um, double radius_um, double shell_um) {
-  std::vector<Vec3> x_lb;
+  std::vector<Vec3> x_um;
   double v_sum = 0;
   for (std::size_t i = 0; i < dps.size(); ++i) {
     const double s = (dps.x[i] - centre_um).norm() - radius_um;
     if (s < 0 || s >= shell_um) continue;
-    x_lb.push_back(units.position_to_lattice(dps.x[i]));
+    x_um.push_back(dps.x[i]);
     v_sum += dps.v[i].x();
   }
-  std::vector<Vec3> u_lb(x_lb.size());
-  fluid.interpolate_velocity(x_lb, u_lb);
-  double u_sum = 0;
-  for (const Vec3& u : u_lb) u_sum += units.velocity_from_lattice(u.x());
+  const double u_sum = mean_fluid_velocity_x(fluid, units, x_um) * double(x_um.size());
   if (u_sum == 0) return std::numeric_limits<double>::quiet_NaN();
   return 1.0 - v_sum / u_sum;
 }
@@ -38,8 +37,8 @@ std::vector<double> dp_density_near_sphere(const PointSet& dps, const Vec3& cent
     if (s >= 0 && s < bins * dr_um) count[std::min(bins - 1, static_cast<int>(s / dr_um))] += 1;
   }
   for (int i = 0; i < bins; ++i) {
-    const double r0 = radius_um + i * dr_um, r1 = r0 + dr_um;
-    count[i] /= 4.0 / 3.0 * std::numbers::pi * (r1 * r1 * r1 - r0 * r0 * r0) * n_mean_per_um3;
+    const double r0 = radius_um + i * dr_um;
+    count[i] /= (ball_volume(r0 + dr_um) - ball_volume(r0)) * n_mean_per_um3;
   }
   return count;
 }

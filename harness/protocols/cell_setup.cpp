@@ -66,6 +66,7 @@ Cell add_cell(Scene& scene, const Params& p, const Mesh& mesh, const Vec3& centr
                                      : LocalAreaForm::oif;
   Cell c;
   c.set = scene.world.points.size();
+  c.nodes = mesh.nodes.size();
   const Vec3 centres[] = {centre_um};
   scene.world.points.push_back(make_cell_points(mesh, centres, "cell", p.num("node_mass_fg")));
   scene.add(std::make_unique<MembraneEffect>(MembraneModel(mesh, mp), c.set, 1)).strain_limit =

@@ -24,6 +24,7 @@ Mesh rbc_mesh(const Params& p);
 
 struct Cell {
   std::size_t set;
+  std::size_t nodes;
   double gamma;  // IB-DC friction per node, fg/us
   double mean_edge_um;
   double area_um2;

@@ -10,6 +10,7 @@
 #include "harness/checkpoint.hpp"
 #include "harness/measure/block_mean.hpp"
 #include "harness/measure/boundary_correction.hpp"
+#include "harness/measure/fluid_at_points.hpp"
 #include "harness/measure/pole_shear_rate.hpp"
 #include "harness/measure/suspension_near_sphere.hpp"
 #include "harness/protocols/drag_setup.hpp"
@@ -39,6 +40,7 @@ PointOutcome run(const Params& p, Progress& progress) {
     double cost_s = 0;
     for (const auto& [effect, effect_s] : e.by_effect_s) cost_s += effect_s;
     empty = {{"v_term_um_us", e.v_term_um_us},
+             {"u_term_um_us", e.u_term_um_us},
              {"v_inf_um_us", e.v_inf_um_us},
              {"steps", e.steady.steps},
              {"converged", e.steady.converged},
@@ -56,7 +58,7 @@ PointOutcome run(const Params& p, Progress& progress) {
                      every = p.integer("sample_every");
   double x_start_um = node_centroid(nodes.x).x();
   std::size_t leaks = dps.confinement->leaks(scene.world);
-  std::vector<double> t_us, v_mm_s, v, shear, lag;
+  std::vector<double> t_us, v_mm_s, v, u, shear, lag;
   // The DP density against the distance from the surface, summed over the window's samples.
   const double bin_um = p.num("near_sphere_bin_um");
   const int bins = std::max(1, int(std::lround(p.num("near_sphere_um") / bin_um)));
@@ -67,7 +69,8 @@ PointOutcome run(const Params& p, Progress& progress) {
     loop.at("s").get_to(s), loop.at("x_start_um").get_to(x_start_um),
         loop.at("leaks").get_to(leaks);
     loop.at("t_us").get_to(t_us), loop.at("v_mm_s").get_to(v_mm_s);
-    loop.at("v").get_to(v), loop.at("shear").get_to(shear), loop.at("lag").get_to(lag);
+    loop.at("v").get_to(v), loop.at("u").get_to(u), loop.at("shear").get_to(shear),
+        loop.at("lag").get_to(lag);
     loop.at("density").get_to(density);
   }
   progress.begin(warmup + average);
@@ -81,6 +84,7 @@ PointOutcome run(const Params& p, Progress& progress) {
       const Vec3 centre = node_centroid(nodes.x);
       const PointSet& dp = scene.world.points[dps.dp_set];
       v.push_back(mean_velocity_x(nodes));
+      u.push_back(mean_fluid_velocity_x(*d.fluid, d.fluid_setup.units, nodes.x));
       shear.push_back(pole_shear_rate_per_us(*d.fluid, d.fluid_setup.units, centre, R,
                                              p.num("pole_from_um"), p.num("pole_to_um")));
       lag.push_back(dp_lag_near_sphere(*d.fluid, d.fluid_setup.units, dp, centre, R,
@@ -96,6 +100,7 @@ PointOutcome run(const Params& p, Progress& progress) {
                  {"t_us", t_us},
                  {"v_mm_s", v_mm_s},
                  {"v", v},
+                 {"u", u},
                  {"shear", shear},
                  {"lag", lag},
                  {"density", density}});
@@ -113,6 +118,14 @@ PointOutcome run(const Params& p, Progress& progress) {
   const auto [lag_mean, lag_err] = block_mean(lag, blocks);
   const double v_corr = corrected_velocity(correction, v_mean, R / L);
   const double eta = stokes_viscosity_mPas(F, R, v_corr);
+  // The same viscometer read with the fluid's velocity at the nodes in both boxes: without the
+  // slip F_fluid / (N gamma) that the finite coupling adds to the nodes' velocity, and that
+  // does not scale with the medium's viscosity as the rest of the velocity does.
+  const double u_term = empty.at("u_term_um_us").get<double>();
+  const double u_mean = block_mean(u, blocks).first;
+  const double u_corr = corrected_velocity(
+      fit_boundary_correction({R / L}, {u_term / empty.at("v_inf_um_us").get<double>()}), u_mean,
+      R / L);
   const std::size_t n_dp = scene.world.points[dps.dp_set].size();
 
   PointOutcome out;
@@ -125,6 +138,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["viscosity_mPas"] = eta;
   out.measured["viscosity_mPas_stderr"] = eta * v_err / v_mean;
   out.measured["relative_viscosity"] = eta / eta0;
+  out.measured["viscosity_fluid_velocity_mPas"] = stokes_viscosity_mPas(F, R, u_corr);
   out.measured["viscosity_uncorrected_mPas"] = stokes_viscosity_mPas(F, R, v_mean);
   out.measured["velocity_mm_s"] = v_mean * 1e3;
   out.measured["velocity_corrected_mm_s"] = v_corr * 1e3;
@@ -132,6 +146,9 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["travel_um"] = x_end_um - x_start_um;
   out.measured["pole_to_wall_um"] = L - R - x_end_um;
   out.measured["empty_box_velocity_mm_s"] = v_term * 1e3;
+  out.measured["slip_mm_s"] = (v_mean - u_mean) * 1e3;
+  out.measured["empty_box_slip_mm_s"] = (v_term - u_term) * 1e3;
+  out.measured["coupling_force_share"] = coupling_force_share(d.sphere, v_mean - u_mean, F);
   out.measured["empty_box_converged"] = empty.at("converged").get<bool>() ? 1.0 : 0.0;
   out.measured["velocity_ratio"] = velocity_ratio(correction, R / L);
   out.measured["correction_a"] = correction.a;
@@ -189,6 +206,9 @@ ProtocolSpec drag_in_suspension_protocol() {
   s.measures = {
       {"viscosity_mPas", "mPa s", "F / (6 pi R v_corrected) (Eq. 5)"},
       {"relative_viscosity", "", "viscosity over the fluid's"},
+      {"viscosity_fluid_velocity_mPas", "mPa s",
+       "F / (6 pi R u_corrected), u the fluid's x-velocity at the nodes, corrected by the empty "
+       "box's u / v_inf: the viscometer without the coupling's slip"},
       {"viscosity_uncorrected_mPas", "mPa s", "F / (6 pi R v), the box's walls not corrected for"},
       {"velocity_mm_s", "mm/s", "sphere velocity along the force, mean over the averaging"},
       {"velocity_corrected_mm_s", "mm/s", "that velocity over the empty box's v_term / v_inf"},
@@ -199,6 +219,13 @@ ProtocolSpec drag_in_suspension_protocol() {
        "the sphere centroid's travel along the force over the run in the suspension"},
       {"pole_to_wall_um", "um", "gap from the sphere's front pole to the +x wall at the end"},
       {"empty_box_velocity_mm_s", "mm/s", "terminal velocity in the same box without DPs"},
+      {"slip_mm_s", "mm/s",
+       "the nodes' velocity minus the fluid's at the nodes, mean over the averaging "
+       "(harness/measure/fluid_at_points.hpp)"},
+      {"empty_box_slip_mm_s", "mm/s", "the same in the empty box at its end: F / (N gamma)"},
+      {"coupling_force_share", "",
+       "N gamma slip / F: the share of the drag the coupling carries into the fluid; the DPs the "
+       "nodes push carry the rest"},
       {"empty_box_converged", "", "1 when the empty box met the terminal-velocity criterion"},
       {"velocity_ratio", "", "the empty box's v_term / v_inf: the boundary correction at R/L"},
       {"correction_a", "", "a of v/v_inf = 1 - a R/L at this R/L"},

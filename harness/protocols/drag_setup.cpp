@@ -1,12 +1,13 @@
 #include "harness/protocols/drag_setup.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <numeric>
 
 #include "harness/measure/boundary_correction.hpp"
+#include "harness/measure/fluid_at_points.hpp"
 #include "harness/protocols/dp_setup.hpp"
 #include "solver/confinement/node_repulsion.hpp"
+#include "solver/core/ball.hpp"
 #include "solver/external/point_loads.hpp"
 #include "solver/mesh/measures.hpp"
 
@@ -35,7 +36,16 @@ std::vector<KeySpec> suspension_parameters() {
                           "cutoff c* of the outer DP-sphere repulsion in units of r_h (Table A4: "
                           "1.25): the DP-free layer around the sphere; the sphere's edge rule "
                           "bounds it below",
-                          100.0)});
+                          100.0),
+                 number("outer_gamma_dpd", "nN s/m", 0.0,
+                        "DPD dissipation between each DP and the sphere's nodes within the outer "
+                        "c*: the sphere's tangential grip on the DPs, beyond the paper (Table A4's "
+                        "F*_soft is central; 0 is the paper's model)",
+                        0.0, 1e3),
+                 number("outer_c_dpd_r_h", "r_h", 2.0,
+                        "cutoff of that dissipation in units of r_h: the DP pairs' c_DPD = 2 r_h, "
+                        "so a node grips the DPs a DP there would (0 takes the outer c*)",
+                        0.0, 100.0)});
 }
 
 DraggedSphere add_dragged_sphere(Scene& scene, const Params& p) {
@@ -59,18 +69,16 @@ DraggedSphere add_dragged_sphere(Scene& scene, const Params& p) {
 
 namespace {
 
-double ball_volume_um3(double r_um) { return 4.0 / 3.0 * std::numbers::pi * r_um * r_um * r_um; }
-
 // The seeding of add_suspension_around_sphere (see the header), relaxed in place.
 std::vector<Vec3> seed_around_sphere(const Domain& box, const PointSet& sphere,
                                      const confinement::ConfinementParams& outer, const Params& p,
                                      particles::RelaxResult& relaxed) {
   const double r_h = p.num("r_h_um"), R = p.num("sphere_radius_um"), c_star = outer.c_star_um;
   const Vec3 centre = node_centroid(sphere.x);
-  const double n_target = double(
-      particles::particle_count(p.num("phi"), box.volume_um3() - ball_volume_um3(R), r_h));
-  const auto drawn = static_cast<std::size_t>(std::llround(
-      n_target * box.volume_um3() / (box.volume_um3() - ball_volume_um3(R + c_star))));
+  const double n_target =
+      double(particles::particle_count(p.num("phi"), box.volume_um3() - ball_volume(R), r_h));
+  const auto drawn = static_cast<std::size_t>(
+      std::llround(n_target * box.volume_um3() / (box.volume_um3() - ball_volume(R + c_star))));
   std::vector<Vec3> x;
   for (const Vec3& s : particles::seed_uniform(box, drawn, std::uint64_t(p.integer("seed"))))
     if ((s - centre).norm() > R + c_star) x.push_back(s);
@@ -93,6 +101,8 @@ SphereInSuspension add_suspension_around_sphere(Scene& scene, DraggedSphere& d, 
   const double r_h = p.num("r_h_um");
   auto outer = confinement::outer_confinement(r_h);
   outer.c_star_um = p.num("outer_c_star_r_h") * r_h;
+  outer.gamma_dpd = p.num("outer_gamma_dpd");
+  outer.c_dpd_um = p.num("outer_c_dpd_r_h") * r_h;
   SphereInSuspension s;
   s.dp_set = scene.world.points.size();
   scene.world.points.push_back(make_dp_set(
@@ -105,9 +115,9 @@ SphereInSuspension add_suspension_around_sphere(Scene& scene, DraggedSphere& d, 
   d.coupling->couple(s.dp_set, s.dp_gamma_fg_us, dp_coupling_implicit(p));
   const double R = p.num("sphere_radius_um");
   const double n = double(scene.world.points[s.dp_set].size()),
-               outside_um3 = scene.world.domain.volume_um3() - ball_volume_um3(R);
+               outside_um3 = scene.world.domain.volume_um3() - ball_volume(R);
   s.n_per_um3 = n / outside_um3;
-  s.phi = n * ball_volume_um3(r_h) / outside_um3;
+  s.phi = n * ball_volume(r_h) / outside_um3;
   return s;
 }
 
@@ -115,6 +125,10 @@ double mean_velocity_x(const PointSet& nodes) {
   double v = 0;
   for (const auto& vi : nodes.v) v += vi.x();
   return v / nodes.size();
+}
+
+double coupling_force_share(const Cell& sphere, double slip_um_us, double force_nN) {
+  return double(sphere.nodes) * sphere.gamma * slip_um_us / force_nN;
 }
 
 EmptyBoxDrag drag_in_empty_box(const Params& p, Progress& progress) {
@@ -141,6 +155,7 @@ EmptyBoxDrag drag_in_empty_box(const Params& p, Progress& progress) {
                               p.integer("min_steps"), p.integer("max_steps")},
                              progress, checkpoint);
   out.v_term_um_us = mean_velocity_x(nodes);
+  out.u_term_um_us = mean_fluid_velocity_x(*d.fluid, d.fluid_setup.units, nodes.x);
   out.v_inf_um_us =
       stokes_velocity_um_us(p.num("force_nN"), p.num("viscosity_mPas"), p.num("sphere_radius_um"));
   out.sphere = d.sphere;

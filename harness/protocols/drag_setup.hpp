@@ -57,11 +57,17 @@ SphereInSuspension add_suspension_around_sphere(Scene& scene, DraggedSphere& sph
 // The mean x-velocity of the nodes, um/us: the sphere's velocity along the force.
 double mean_velocity_x(const PointSet& nodes);
 
+// The share of the drag force the sphere's coupling carries into the fluid, N gamma (v - u) / F
+// with v - u the nodes' mean slip through the fluid (um/us): 1 for a terminal sphere in plain
+// fluid; in a suspension the DPs pushed by the nodes carry the rest.
+double coupling_force_share(const Cell& sphere, double slip_um_us, double force_nN);
+
 // The Stokes sweep's experiment: the sphere in the box without particles, run until its
 // velocity is terminal (steady_parameters).
 struct EmptyBoxDrag {
   double v_term_um_us = 0.0;
   double v_inf_um_us = 0.0;  // Stokes, F / (6 pi eta R)
+  double u_term_um_us = 0.0;  // the fluid's at the nodes (fluid_at_points.hpp) at the end
   SteadyState steady;
   Cell sphere;
   double displacement_um = 0.0;

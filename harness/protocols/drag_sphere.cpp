@@ -31,6 +31,9 @@ PointOutcome run(const Params& p, Progress& progress) {
   // This point's own fit of the series (a alone); the result's summary fits a and b over the sweep.
   out.measured["correction_a"] = fit_boundary_correction({R / L}, {ratio}).a;
   out.measured["coupling_gamma_fg_us"] = d.sphere.gamma;
+  const double slip = d.v_term_um_us - d.u_term_um_us;
+  out.measured["slip_mm_s"] = slip * 1e3;
+  out.measured["coupling_force_share"] = coupling_force_share(d.sphere, slip, p.num("force_nN"));
   out.measured["mean_edge_um"] = d.sphere.mean_edge_um;
   out.measured["displacement_um"] = d.displacement_um;
   out.measured["reynolds"] = p.num("density_fg_um3") * d.v_term_um_us * 2 * R / p.num("viscosity_mPas");
@@ -130,8 +133,14 @@ ProtocolSpec drag_sphere_protocol() {
       {"boundary_effect_pct", "%", "100 (v_term - v_inf) / v_inf (Eq. 6)"},
       {"R_over_L", "", "sphere radius over box side"},
       {"velocity_ratio", "", "v_term / v_inf, the boundary correction at this R/L"},
-      {"correction_a", "", "a of v/v_inf = 1 - a R/L fitted to this point alone (harness/measure/boundary_correction.hpp)"},
+      {"correction_a", "",
+       "a of v/v_inf = 1 - a R/L fitted to this point alone "
+       "(harness/measure/boundary_correction.hpp)"},
       {"coupling_gamma_fg_us", "nN s/m", "IB-DC friction per node used"},
+      {"slip_mm_s", "mm/s",
+       "the nodes' velocity minus the fluid's at the nodes, at the end: F / (N gamma) when "
+       "terminal, part of v_term (harness/measure/fluid_at_points.hpp)"},
+      {"coupling_force_share", "", "N gamma slip / F: 1 when terminal"},
       {"mean_edge_um", "um", "mean edge of the sphere mesh"},
       {"displacement_um", "um", "distance the sphere travelled"},
       {"reynolds", "", "rho v 2R / eta"},

@@ -22,7 +22,8 @@ ConfinementEffect::ConfinementEffect(std::size_t dp_set, std::size_t cell_set, c
       nodes_(relaxed.nodes.size()),
       cells_(cells),
       params_(params),
-      force_(params.force()) {
+      force_(params.force()),
+      dissipation_(params.dissipation()) {
   if (cells < 0) throw std::invalid_argument("confinement: cells must be >= 0");
   if (dp_set == cell_set)
     throw std::invalid_argument("confinement: the DPs and the cells need two point sets");
@@ -69,11 +70,18 @@ void ConfinementEffect::add_forces(World& world) {
   for (int c = 0; c < cells_; ++c) {
     const auto [first, count] = dp_range(c, dps.size());
     const std::span<const Vec3> nodes = cell_nodes(cells, c);
-    grids_[c].build(nodes, params_.c_star_um);
+    grids_[c].build(nodes, params_.reach_um());
     per_cell[c] = add_node_repulsion(
         force_, grids_[c], nodes, world.domain, std::span<const Vec3>(dps.x).subspan(first, count),
         std::span<Vec3>(dps.f).subspan(first, count),
         std::span<Vec3>(cells.f).subspan(c * nodes_, nodes_), close_um);
+    if (dissipation_.active())
+      add_node_dissipation(dissipation_, grids_[c], nodes,
+                           std::span<const Vec3>(cells.v).subspan(c * nodes_, nodes_), world.domain,
+                           std::span<const Vec3>(dps.x).subspan(first, count),
+                           std::span<const Vec3>(dps.v).subspan(first, count),
+                           std::span<Vec3>(dps.f).subspan(first, count),
+                           std::span<Vec3>(cells.f).subspan(c * nodes_, nodes_));
   }
   contacts_ = {};
   for (const Contacts& c : per_cell) contacts_.merge(c);
@@ -89,9 +97,9 @@ double ConfinementEffect::dt_bound_us(const World& world) const {
     const std::pair<std::size_t, std::size_t> range = dp_range(c, s.dps.size());
     const std::size_t first = range.first, count = range.second;
     const std::span<const Vec3> nodes = cell_nodes(s.cells, c);
-    grid.build(nodes, params_.c_star_um);
+    grid.build(nodes, params_.reach_um());
     for_each_contact(grid, nodes, world.domain,
-                     std::span<const Vec3>(s.dps.x).subspan(first, count), params_.c_star_um,
+                     std::span<const Vec3>(s.dps.x).subspan(first, count), params_.reach_um(),
                      [&](std::size_t i, std::uint32_t j, const Vec3&, double) {
                        ++per_dp[first + i];
                        ++per_node[c * nodes_ + j];
@@ -102,8 +110,11 @@ double ConfinementEffect::dt_bound_us(const World& world) const {
     if (!counts->empty()) z = std::max(z, *std::max_element(counts->begin(), counts->end()));
   const double k = force_.stiffness_nN_per_um(particles::contact_distance_um(params_.c_star_um));
   const double m = std::min(s.dps.mass_fg, s.cells.mass_fg);
-  return k > 0.0 ? 2.0 * std::sqrt(m / (2.0 * static_cast<double>(z) * k))
-                 : std::numeric_limits<double>::infinity();
+  double bound = k > 0.0 ? 2.0 * std::sqrt(m / (2.0 * static_cast<double>(z) * k))
+                         : std::numeric_limits<double>::infinity();
+  if (dissipation_.active())
+    bound = std::min(bound, m / (static_cast<double>(z) * params_.gamma_dpd));
+  return bound;
 }
 
 std::size_t ConfinementEffect::leaks(const World& world) const {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "solver/confinement/confinement_params.hpp"
+#include "solver/confinement/node_dissipation.hpp"
 #include "solver/confinement/node_grid.hpp"
 #include "solver/confinement/node_repulsion.hpp"
 #include "solver/mesh/mesh.hpp"
@@ -34,8 +35,10 @@ class ConfinementEffect final : public Effect {
   // Inner: in parallel over cells (their DPs and nodes are disjoint); outer: serial.
   void add_forces(World& world) override;
   // dt < 2 sqrt(m / (2 z k)) (Gershgorin, as for the DP pairs): k = -dF*/dd at the contact
-  // distance 0.9 c*, z the most contacts within c* of any DP or node now (at least 1), m the
-  // lighter of a DP and a node. Throws std::invalid_argument for a world it cannot act on.
+  // distance 0.9 c*, z the most contacts within reach (c*, or the dissipation's cutoff when
+  // larger) of any DP or node now (at least 1), m the lighter of a DP and a node; with the
+  // dissipation also dt < m / (z gamma_dpd), the DP pairs' DPD bound. Throws std::invalid_argument
+  // for a world it cannot act on.
   double dt_bound_us(const World& world) const override;
   // DP-node contacts closer than close_fraction c* in the last add_forces (count, minimum
   // distance), then leaks (count); empty when neither.
@@ -65,6 +68,7 @@ class ConfinementEffect final : public Effect {
   int cells_;
   ConfinementParams params_;
   particles::SoftSphere force_;
+  particles::DpdDissipative dissipation_;
   std::vector<NodeGrid> grids_;  // per cell, rebuilt by every add_forces
   Contacts contacts_;
 };

@@ -1,8 +1,10 @@
 #pragma once
 // Parameters of the DP-membrane repulsion F*_soft (Section 4, Table A4): the soft sphere of
 // soft_sphere.hpp between a DP and a membrane node, F*(d) = a* n* / d^(n*+1) for d < c*.
+#include <algorithm>
 #include <stdexcept>
 
+#include "solver/particles/dpd.hpp"
 #include "solver/particles/soft_sphere.hpp"
 
 namespace cytosol::confinement {
@@ -19,9 +21,22 @@ struct ConfinementParams {
   // Watchdog: a DP closer than this fraction of c* to a node feels F* > 30 F*(c*) (n* = 1.5):
   // the membrane is being pierced.
   double close_fraction = 0.25;
+  // DPD dissipation between a DP and each node within c_dpd_um (node_dissipation.hpp), nN s/m:
+  // beyond the paper, 0 (off) in every Table A4 set. c_dpd_um <= 0 takes c*.
+  double gamma_dpd = 0.0;
+  double c_dpd_um = 0.0;
 
   particles::SoftSphere force() const {
     return particles::SoftSphere({.a = a_star, .n = n_star, .cutoff_um = c_star_um});
+  }
+  particles::DpdDissipative dissipation() const {
+    return particles::DpdDissipative(
+        {.gamma_par = gamma_dpd, .gamma_perp = gamma_dpd, .cutoff_um = dpd_cutoff_um()});
+  }
+  double dpd_cutoff_um() const { return c_dpd_um > 0.0 ? c_dpd_um : c_star_um; }
+  // The reach of every DP-node force: the node grids are binned at it.
+  double reach_um() const {
+    return gamma_dpd > 0.0 ? std::max(c_star_um, dpd_cutoff_um()) : c_star_um;
   }
 };
 

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <stdexcept>
 
+#include "solver/core/ball.hpp"
 #include "solver/particles/neighbour_list.hpp"
 #include "solver/particles/pair_forces.hpp"
 #include "solver/particles/walls.hpp"
@@ -16,8 +16,7 @@ std::size_t particle_count(double phi, double volume_um3, double r_h_um) {
   if (!(phi >= 0.0 && phi < 1.0)) throw std::invalid_argument("seeding: phi must be in [0, 1)");
   if (!(volume_um3 > 0.0)) throw std::invalid_argument("seeding: box volume must be > 0");
   if (!(r_h_um > 0.0)) throw std::invalid_argument("seeding: r_h_um must be > 0");
-  const double v_dp = 4.0 / 3.0 * std::numbers::pi * r_h_um * r_h_um * r_h_um;
-  return static_cast<std::size_t>(std::llround(phi * volume_um3 / v_dp));
+  return static_cast<std::size_t>(std::llround(phi * volume_um3 / ball_volume(r_h_um)));
 }
 
 std::vector<Vec3> seed_uniform(const Domain& box, std::size_t n, std::uint64_t seed) {
