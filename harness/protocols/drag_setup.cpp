@@ -38,9 +38,9 @@ std::vector<KeySpec> suspension_parameters() {
                           "bounds it below",
                           100.0),
                  number("outer_gamma_dpd", "nN s/m", 0.0,
-                        "DPD dissipation between each DP and the sphere's nodes within the outer "
-                        "c*: the sphere's tangential grip on the DPs, beyond the paper (Table A4's "
-                        "F*_soft is central; 0 is the paper's model)",
+                        "DPD dissipation between each DP and the sphere's nodes within "
+                        "outer_c_dpd_r_h: the sphere's tangential grip on the DPs, beyond the "
+                        "paper (Table A4's F*_soft is central; 0 is the paper's model)",
                         0.0, 1e3),
                  number("outer_c_dpd_r_h", "r_h", 2.0,
                         "cutoff of that dissipation in units of r_h: the DP pairs' c_DPD = 2 r_h, "
