@@ -105,10 +105,14 @@ PointOutcome run(const Params& p, Progress& progress) {
                  {"lag", lag},
                  {"density", density}});
   }
-  // The boundary correction at this R / L: the empty box at the same grid, L and R.
+  // The boundary correction at this R / L: the empty box at the same grid, L and R, read with
+  // the same velocity (the nodes', or the fluid's at the nodes) as the suspension.
+  const double v_inf = empty.at("v_inf_um_us").get<double>();
+  auto correction_from = [&](double empty_box_um_us) {
+    return fit_boundary_correction({R / L}, {empty_box_um_us / v_inf});
+  };
   const double v_term = empty.at("v_term_um_us").get<double>();
-  const BoundaryCorrection correction =
-      fit_boundary_correction({R / L}, {v_term / empty.at("v_inf_um_us").get<double>()});
+  const BoundaryCorrection correction = correction_from(v_term);
   // The sphere travels towards the +x wall; a velocity still falling over the window
   // (the suspension's start-up, or DPs jamming ahead of the pole) is not terminal.
   const auto [v_first, v_second] = half_means(v);
@@ -123,9 +127,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   // does not scale with the medium's viscosity as the rest of the velocity does.
   const double u_term = empty.at("u_term_um_us").get<double>();
   const double u_mean = block_mean(u, blocks).first;
-  const double u_corr = corrected_velocity(
-      fit_boundary_correction({R / L}, {u_term / empty.at("v_inf_um_us").get<double>()}), u_mean,
-      R / L);
+  const double u_corr = corrected_velocity(correction_from(u_term), u_mean, R / L);
   const std::size_t n_dp = scene.world.points[dps.dp_set].size();
 
   PointOutcome out;
