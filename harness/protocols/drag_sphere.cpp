@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -61,12 +62,13 @@ json fits(const std::vector<double>& x, const std::vector<double>& ratio) {
   return out;
 }
 
-// Figure 4's correction, fitted over the points of one resolution (grid_um, dt_us), all radii
-// (the paper says the effect depends on R / L alone), for the report and for users correcting
-// their own drag measurements. A sweep of several resolutions (the full tier's coarse-grid and
-// large-step points, the accuracy against cost) is fitted per resolution in "by_resolution";
-// the top-level fits are the finest grid's, at its smallest time step, so that the cheap
-// points never enter Figure 4's line. "by_radius" fits the first reflection of each radius
+// Figure 4's correction, fitted over the points of one resolution (grid_um, dt_us) and one
+// IB-DC friction, all radii (the paper says the effect depends on R / L alone), for the report
+// and for users correcting their own drag measurements. A sweep of several resolutions (the
+// full tier's coarse-grid and large-step points, the accuracy against cost) or frictions is
+// fitted per set in "by_resolution"; the top-level fits are the finest grid's, at its smallest
+// time step and the first friction (the rule's, where it ran), so that neither the cheap points
+// nor another friction enter Figure 4's line. "by_radius" fits the first reflection of each radius
 // alone (at that resolution, where the radius has two or more R/L): the paper's claim holds
 // where s = R / R_h is 1 for every radius and a is one number.
 json summarize(const json& points) {
@@ -74,13 +76,21 @@ json summarize(const json& points) {
     const json& a = p.at("parameters");
     return a.contains(k) && a.at(k).is_number() ? a.at(k).get<double>() : 0.0;
   };
+  // The rule's points share one set (their friction per node differs with the radius); a fixed
+  // friction is its own.
+  auto friction = [&](const json& p) {
+    return p.at("parameters").value("coupling_rule", "") == "fixed" ? knob(p, "coupling_fg_us")
+                                                                    : 0.0;
+  };
   struct Series {
     std::vector<double> x, ratio;
   };
-  // (grid_um, dt_us) -> every radius together, and each radius alone
-  std::map<std::pair<double, double>, std::pair<Series, std::map<double, Series>>> by;
+  // (grid_um, dt_us, friction) -> every radius together, and each radius alone
+  std::map<std::tuple<double, double, double>, std::pair<Series, std::map<double, Series>>> by;
+  std::set<double> frictions;
   for (const auto& p : points) {
-    auto& [all, radii] = by[{knob(p, "grid_um"), knob(p, "dt_us")}];
+    frictions.insert(friction(p));
+    auto& [all, radii] = by[{knob(p, "grid_um"), knob(p, "dt_us"), friction(p)}];
     const double x = p.at("measured").at("R_over_L").get<double>();
     const double ratio = p.at("measured").at("velocity_ratio").get<double>();
     for (Series* s : {&all, &radii[knob(p, "sphere_radius_um")]}) {
@@ -99,13 +109,21 @@ json summarize(const json& points) {
                          {"points", f.points}});
   }
   if (by_radius.size() > 1) out["by_radius"] = by_radius;
+  // Named only where the result holds several, so that one friction's sets read as before.
+  auto set_keys = [&](json& r, const std::tuple<double, double, double>& key) {
+    r["grid_um"] = std::get<0>(key);
+    r["dt_us"] = std::get<1>(key);
+    if (frictions.size() < 2) return;
+    r["coupling_rule"] = std::get<2>(key) > 0.0 ? "fixed" : "busik2018";
+    if (std::get<2>(key) > 0.0) r["coupling_fg_us"] = std::get<2>(key);
+  };
   if (by.size() > 1) {
-    out["resolution"] = {{"grid_um", finest.first}, {"dt_us", finest.second}};
+    out["resolution"] = json::object();
+    set_keys(out["resolution"], finest);
     out["by_resolution"] = json::array();
-    for (const auto& [res, series] : by) {
+    for (const auto& [key, series] : by) {
       json r = fits(series.first.x, series.first.ratio);
-      r["grid_um"] = res.first;
-      r["dt_us"] = res.second;
+      set_keys(r, key);
       out["by_resolution"].push_back(r);
     }
   }

@@ -112,6 +112,30 @@ TEST(BoundaryCorrection, TheDragSweepSummaryFitsTheFinestResolutionAndEachRadius
   EXPECT_TRUE(find_protocol("drag_sphere")->summarize(cytosol::harness::json::array()).is_null());
 }
 
+TEST(BoundaryCorrection, TheDragSweepSummaryFitsEachFrictionApartAndKeepsTheRulesLine) {
+  // The rule's points (two radii, each with its own friction per node) and a fixed friction
+  // whose sphere is 5% slower: Figure 4's line is the rule's, the fixed set is its own entry.
+  const double a = 3.6;
+  cytosol::harness::json points = cytosol::harness::json::array();
+  auto add = [&](const char* rule, double gamma, double s, double x) {
+    points.push_back(
+        {{"parameters",
+          {{"grid_um", 1.0}, {"dt_us", 0.05}, {"coupling_rule", rule}, {"coupling_fg_us", gamma}}},
+         {"measured", {{"R_over_L", x}, {"velocity_ratio", s * (1.0 - a * x)}}}});
+  };
+  for (double x : {0.03, 0.06}) add("busik2018", 1.0, 1.0, x), add("busik2018", 1.0, 1.0, 0.5 * x);
+  for (double x : {0.03, 0.06}) add("fixed", 2.0, 0.95, x);
+  const auto summary = find_protocol("drag_sphere")->summarize(points);
+  EXPECT_EQ(summary.at("boundary_correction").at("points").get<int>(), 4);
+  EXPECT_NEAR(summary.at("first_reflection").at("s").get<double>(), 1.0, 1e-10);
+  EXPECT_EQ(summary.at("resolution").at("coupling_rule").get<std::string>(), "busik2018");
+  const auto& sets = summary.at("by_resolution");
+  ASSERT_EQ(sets.size(), 2u);
+  EXPECT_EQ(sets[1].at("coupling_rule").get<std::string>(), "fixed");
+  EXPECT_DOUBLE_EQ(sets[1].at("coupling_fg_us").get<double>(), 2.0);
+  EXPECT_NEAR(sets[1].at("first_reflection").at("s").get<double>(), 0.95, 1e-10);
+}
+
 TEST(BoundaryCorrection, FirstReflectionSeparatesTheHydrodynamicRadiusFromTheWalls) {
   // A sphere 5% faster than Stokes' with radius R (R_h = R / 1.05) behind walls of a = 3.6.
   const double s = 1.05, a = 3.6;
