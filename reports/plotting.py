@@ -89,3 +89,13 @@ def paper_points(ax, refs, pattern, label, **style):
         xs, ys = zip(*found)
         ax.plot(xs, ys, ls="none", label=label, **{"marker": "s", "mfc": "none", "color": "black", **style})
     return len(found)
+
+
+def release_times(ax, frame, knob, scale=1.0):
+    """Plots the points' t_c of a release (fixed amplitude, line) and its free-amplitude fit (open) against knob,
+    times scale; returns the frame sorted by knob."""
+    frame = frame.sort_values(knob)
+    ax.plot(frame[knob], scale * frame["t_c_s"], "o-", color="black", label="t_c, fixed amplitude")
+    if "t_c_free_s" in frame.columns:
+        ax.plot(frame[knob], scale * frame["t_c_free_s"], "o", mfc="none", color="black", label="t_c, free amplitude")
+    return frame

@@ -2,7 +2,7 @@
 
 from figures import figure
 from names import number
-from plotting import points_with
+from plotting import points_with, release_times
 
 BAND_KEY = "hochmuth1979.tc_s"
 PAPER_KEYS = {"phi = 0": "text.tc_s.phi0", "phi = 0.5": "text.tc_s.phi0.5"}
@@ -13,11 +13,8 @@ PAPER_KEYS = {"phi = 0": "text.tc_s.phi0", "phi = 0.5": "text.tc_s.phi0.5"}
                 "membrane viscosity k_visc; shaded: Hochmuth, Worthy and Evans 1979 (0.10-0.13 s); dashed: "
                 "the paper's t_c without DPs and at phi = 0.5.")
 def tc_against_k_visc(result, refs, fig):
-    frame = points_with(result, "k_visc", "t_c_s").sort_values("k_visc")
     ax = fig.subplots()
-    ax.plot(frame["k_visc"], frame["t_c_s"], "o-", color="black", label="t_c, fixed amplitude")
-    if "t_c_free_s" in frame.columns:
-        ax.plot(frame["k_visc"], frame["t_c_free_s"], "o", mfc="none", color="black", label="t_c, free amplitude")
+    frame = release_times(ax, points_with(result, "k_visc", "t_c_s"), "k_visc")
     band = refs.bounds(BAND_KEY)
     if band:
         ax.axhspan(band[0], band[1], color="tab:orange", alpha=0.3, label=f"biological, {number(band[0])}-{number(band[1])} s")
