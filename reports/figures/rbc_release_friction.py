@@ -15,7 +15,8 @@ def tc_against_friction(result, refs, fig):
     ax = fig.subplots()
     release_times(ax, frame[phi == 0], "coupling_fg_us", scale=1e3)
     filled = frame[phi > 0]
-    ax.plot(filled["coupling_fg_us"], 1e3 * filled["t_c_s"], "s", color="tab:red", label="t_c, phi = 0.485")
+    if len(filled):
+        ax.plot(filled["coupling_fg_us"], 1e3 * filled["t_c_s"], "s", color="tab:red", label="t_c, phi = 0.485")
     for phi_label, key, colour in (("0", "text.tc_s.phi0", "grey"), ("0.485", "text.tc_s.phi0.485", "tab:red")):
         t_c = refs.value(key, None)
         if t_c and (colour == "grey" or len(filled)):
