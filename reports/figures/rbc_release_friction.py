@@ -1,26 +1,31 @@
 """A model change: the release time of the cell against the IB-DC friction per node, without DPs and with them."""
 
 from figures import figure
+from names import number
 from plotting import points_with, release_times
 
 
 @figure("rbc_release_friction",
         caption="t_c of the release (Eq. 7 fitted by exp(-t / t_c); open: free-amplitude fit) against the IB-DC "
-                "friction per node: black without DPs, red squares with Table 7's suspension (phi = 0.485, "
-                "c* = 1.7 r_h); dashed: the paper's t_c at the same phi (Figure 6). The group's rule gives this cell "
+                "friction per node: black without DPs, squares with Table 7's suspension "
+                "(c* = 1.7 r_h); dashed: the paper's t_c at the same phi (Figure 6). The group's rule gives this cell "
                 "0.485 nN s/m; Table 2's velocities need about 2 (stokes_drag_friction).")
 def tc_against_friction(result, refs, fig):
     frame = points_with(result, "coupling_fg_us", "t_c_s")
     phi = frame["phi"].fillna(0.0) if "phi" in frame.columns else 0.0 * frame["t_c_s"]
     ax = fig.subplots()
     release_times(ax, frame[phi == 0], "coupling_fg_us", scale=1e3)
-    filled = frame[phi > 0]
-    if len(filled):
-        ax.plot(filled["coupling_fg_us"], 1e3 * filled["t_c_s"], "s", color="tab:red", label="t_c, phi = 0.485")
-    for phi_label, key, colour in (("0", "text.tc_s.phi0", "grey"), ("0.485", "text.tc_s.phi0.485", "tab:red")):
-        t_c = refs.value(key, None)
-        if t_c and (colour == "grey" or len(filled)):
-            ax.axhline(1e3 * t_c, ls="--", lw=1, color=colour, label=f"paper, phi = {phi_label}")
+
+    def paper(label, colour):
+        t_c = refs.value(f"text.tc_s.phi{label}", None)
+        if t_c:
+            ax.axhline(1e3 * t_c, ls="--", lw=1, color=colour, label=f"paper, phi = {label}")
+
+    paper("0", "grey")
+    # The filled cells by phi, as the result has them.
+    for (value, filled), colour in zip(frame[phi > 0].groupby(phi), ("tab:red", "tab:blue", "tab:green")):
+        ax.plot(filled["coupling_fg_us"], 1e3 * filled["t_c_s"], "s", color=colour, label=f"t_c, phi = {number(value)}")
+        paper(number(value), colour)
     ax.set_xlabel("IB-DC friction per node (nN s/m)")
     ax.set_ylabel("t_c (ms)")
     ax.set_ylim(bottom=0)
