@@ -12,6 +12,7 @@
 #include "harness/measure/steady_state.hpp"
 #include "harness/protocols/registry.hpp"
 #include "harness/protocols/tweezers_setup.hpp"
+#include "solver/confinement/edge_rule.hpp"
 #include "solver/mesh/measures.hpp"
 #include "solver/particles/measures.hpp"
 #include "solver/scene/scene.hpp"
@@ -79,6 +80,8 @@ PointOutcome run(const Params& p, Progress& progress) {
       stretch["leaks"] = tw.dps->confinement->leaks(scene.world);
       // Table 3's measure of a jammed cytosol, in the stretched cell.
       stretch["pairs"] = particles::measure_overlap(scene.world.domain, dps, p.num("r_h_um")).n_pairs;
+      // The edge rule is checked at rest; the stretch lengthens the equator's triangles.
+      stretch["hole_um"] = confinement::largest_hole(nodes.x, tw.mesh.triangles).radius_um;
     }
   }
 
@@ -138,6 +141,9 @@ PointOutcome run(const Params& p, Progress& progress) {
     out.measured["pairs_stretched"] = stretch.at("pairs");
     out.measured["dp_coupling_gamma_fg_us"] = tw.dps->gamma;
     out.measured["leaks_stretched"] = stretch.at("leaks");
+    out.measured["hole_stretched_um"] = stretch.at("hole_um");
+    out.measured["hole_stretched_over_c_star"] =
+        stretch.at("hole_um").get<double>() / tw.dps->confinement->params().c_star_um;
   }
   for (const auto& [name, values] : stretch.at("series").items()) out.series[name] = values;
   const std::int64_t steps = stretch.at("steps").get<std::int64_t>() + release_steps;
@@ -191,6 +197,10 @@ ProtocolSpec optical_tweezers_protocol() {
       {"dp_coupling_gamma_fg_us", "nN s/m", "DP-fluid friction"},
       {"leaks_stretched", "", "DPs outside the cell at the end of the stretch"},
       {"leaks_released", "", "DPs outside the cell at the end of the release"},
+      {"hole_stretched_um", "um",
+       "the stretched membrane's largest covering radius (edge rule's force-free hole)"},
+      {"hole_stretched_over_c_star", "",
+       "that hole over c*: at 1 a DP can slip through unrepelled"},
       {"t_c_s", "s", "fit of exp(-t / t_c) over the window"},
       {"t_c_free_s", "s", "fit of A exp(-t / t_c) over the window"},
       {"t_c_amplitude", "", "that A"},

@@ -30,6 +30,7 @@ ConfinementEffect::ConfinementEffect(std::size_t dp_set, std::size_t cell_set, c
   if (!(params.close_fraction >= 0.0))
     throw std::invalid_argument("confinement: close_fraction must be >= 0");
   require_edge_rule(relaxed, params.c_star_um);
+  rest_hole_um_ = largest_hole(relaxed.nodes, relaxed.triangles).radius_um;
 }
 
 ConfinementEffect::Sets ConfinementEffect::sets(const World& world) const {
@@ -143,9 +144,24 @@ std::string ConfinementEffect::health(const World& world) const {
     msg << contacts_.close << " DP-membrane contacts closer than " << params_.close_fraction
         << " c* = " << params_.close_fraction * params_.c_star_um << " um (min distance "
         << contacts_.d_min_um << " um)";
-  if (const std::size_t n = leaks(world); n > 0)
+  if (const std::size_t n = leaks(world); n > 0) {
     msg << (msg.str().empty() ? "" : "; ") << n
         << (params_.side == Side::inner ? " DPs outside their cell" : " DPs inside a cell");
+    // The edge rule holds at rest; a deformed membrane may have opened a hole past c*.
+    const PointSet& cells = sets(world).cells;
+    Hole widest;
+    int in_cell = 0;
+    for (int c = 0; c < cells_; ++c)
+      if (const Hole h = largest_hole(cell_nodes(cells, c), triangles_);
+          h.radius_um > widest.radius_um)
+        widest = h, in_cell = c;
+    msg << " (the membrane's largest force-free hole now " << widest.radius_um << " um, triangle "
+        << widest.triangle << " of cell " << in_cell << ", against c* = " << params_.c_star_um
+        << " um; " << rest_hole_um_ << " um at rest"
+        << (widest.radius_um >= params_.c_star_um
+                ? ": the deformed membrane has a hole c* no longer closes)"
+                : ")");
+  }
   return msg.str();
 }
 

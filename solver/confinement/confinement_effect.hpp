@@ -41,7 +41,8 @@ class ConfinementEffect final : public Effect {
   // for a world it cannot act on.
   double dt_bound_us(const World& world) const override;
   // DP-node contacts closer than close_fraction c* in the last add_forces (count, minimum
-  // distance), then leaks (count); empty when neither.
+  // distance), then leaks (count) with the cells' largest force-free hole now against c*
+  // (edge_rule.hpp); empty when neither.
   std::string health(const World& world) const override;
 
   // Inner: DPs outside their own cell; outer: DPs inside any cell (inside_mesh.hpp).
@@ -71,6 +72,7 @@ class ConfinementEffect final : public Effect {
   particles::DpdDissipative dissipation_;
   std::vector<NodeGrid> grids_;  // per cell, rebuilt by every add_forces
   Contacts contacts_;
+  double rest_hole_um_ = 0.0;  // the relaxed mesh's largest covering radius
 };
 
 }  // namespace cytosol::confinement

@@ -26,21 +26,25 @@ double covering_radius_um(const Vec3& a, const Vec3& b, const Vec3& c) {
   return std::max(meet(e2[0], e2[1]), meet(e2[1], e2[0]));
 }
 
+Hole largest_hole(std::span<const Vec3> nodes, std::span<const Triangle> triangles) {
+  Hole out;
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const Triangle& tri = triangles[t];
+    const double rho = covering_radius_um(nodes[tri[0]], nodes[tri[1]], nodes[tri[2]]);
+    if (rho > out.radius_um) out = {rho, static_cast<int>(t)};
+  }
+  return out;
+}
+
 EdgeRule check_edge_rule(const Mesh& relaxed, double c_star_um) {
   EdgeRule r;
   r.c_star_um = c_star_um;
   r.mean_edge_um = mean_edge_length(relaxed);
   for (const auto& [u, v] : unique_edges(relaxed.triangles))
     r.max_edge_um = std::max(r.max_edge_um, (relaxed.nodes[u] - relaxed.nodes[v]).norm());
-  for (std::size_t t = 0; t < relaxed.triangles.size(); ++t) {
-    const Triangle& tri = relaxed.triangles[t];
-    const double rho =
-        covering_radius_um(relaxed.nodes[tri[0]], relaxed.nodes[tri[1]], relaxed.nodes[tri[2]]);
-    if (rho > r.max_gap_um) {
-      r.max_gap_um = rho;
-      r.gap_triangle = static_cast<int>(t);
-    }
-  }
+  const Hole hole = largest_hole(relaxed.nodes, relaxed.triangles);
+  r.max_gap_um = hole.radius_um;
+  r.gap_triangle = hole.triangle;
   r.holds = c_star_um > r.max_gap_um;
   std::ostringstream msg;
   msg << "c*_soft = " << c_star_um << " um";

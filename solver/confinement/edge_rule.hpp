@@ -12,6 +12,7 @@
 // c* >= mean edge (rho ~ 0.58 edge): the paper's own outer interaction, c* = 1.25 r_h =
 // 0.625 um on the 304-node sphere of mean edge 0.66 um, passes it but not the mean edge.
 // A hole-free membrane still leaks under enough DP pressure (F* is finite at the barrier).
+#include <span>
 #include <string>
 
 #include "solver/mesh/mesh.hpp"
@@ -20,6 +21,14 @@ namespace cytosol::confinement {
 
 // The covering radius of a triangle: max over its points of the distance to its nearest vertex.
 double covering_radius_um(const Vec3& a, const Vec3& b, const Vec3& c);
+
+// The membrane's largest force-free hole: the largest covering radius over its triangles, on
+// nodes as they are now (a cell's own nodes, unfolded), and the triangle where it is.
+struct Hole {
+  double radius_um = 0.0;
+  int triangle = -1;
+};
+Hole largest_hole(std::span<const Vec3> nodes, std::span<const Triangle> triangles);
 
 struct EdgeRule {
   double c_star_um = 0.0;

@@ -102,6 +102,24 @@ TEST_F(TwoCells, WatchdogNamesPiercingContactsAndLeaks) {
   EXPECT_NE(why.find("1 DPs outside their cell"), std::string::npos) << why;
 }
 
+TEST_F(TwoCells, ALeakNamesTheHoleADeformedMembraneOpened) {
+  ConfinementEffect e = effect(inner_confinement(0.2));  // c* = 0.4 um
+  world.points[0].x[0] = centres[1];
+  const std::string at_rest = e.health(world);
+  EXPECT_NE(at_rest.find("1 DPs outside their cell (the membrane's largest force-free hole now"),
+            std::string::npos)
+      << at_rest;
+  EXPECT_EQ(at_rest.find("no longer closes"), std::string::npos) << at_rest;
+  // Cell 1 stretched 2.5x along x: its triangles' gaps pass c*.
+  for (std::size_t k = sphere.nodes.size(); k < world.points[1].size(); ++k)
+    world.points[1].x[k][0] = centres[1][0] + 2.5 * (world.points[1].x[k][0] - centres[1][0]);
+  const std::string stretched = e.health(world);
+  EXPECT_NE(stretched.find("of cell 1, against c* = 0.4 um"), std::string::npos) << stretched;
+  EXPECT_NE(stretched.find("the deformed membrane has a hole c* no longer closes"),
+            std::string::npos)
+      << stretched;
+}
+
 TEST_F(TwoCells, TimeStepBoundFollowsTheContactStiffness) {
   ConfinementEffect e = effect(inner_confinement(0.2));
   const double k = inner_confinement(0.2).force().stiffness_nN_per_um(0.36);  // at 0.9 c*
