@@ -80,7 +80,7 @@ PointOutcome run(const Params& p, Progress& progress) {
       stretch["leaks"] = tw.dps->confinement->leaks(scene.world);
       // Table 3's measure of a jammed cytosol, in the stretched cell.
       stretch["pairs"] = particles::measure_overlap(scene.world.domain, dps, p.num("r_h_um")).n_pairs;
-      // The edge rule is checked at rest; the stretch lengthens the equator's triangles.
+      // The edge rule is checked at rest; the load and the DPs' pressure open the triangles.
       stretch["hole_um"] = confinement::largest_hole(nodes.x, tw.mesh.triangles).radius_um;
     }
   }

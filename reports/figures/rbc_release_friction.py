@@ -23,9 +23,9 @@ def tc_against_friction(result, refs, fig):
 
     paper("0", "grey")
     # The filled cells by phi, as the result has them.
-    for (value, filled), colour in zip(frame[phi > 0].groupby(phi), ("tab:red", "tab:blue", "tab:green")):
-        ax.plot(filled["coupling_fg_us"], 1e3 * filled["t_c_s"], "s", color=colour, label=f"t_c, phi = {number(value)}")
-        paper(number(value), colour)
+    for value, filled in frame[phi > 0].groupby(phi):
+        marker, = ax.plot(filled["coupling_fg_us"], 1e3 * filled["t_c_s"], "s", label=f"t_c, phi = {number(value)}")
+        paper(number(value), marker.get_color())
     ax.set_xlabel("IB-DC friction per node (nN s/m)")
     ax.set_ylabel("t_c (ms)")
     ax.set_ylim(bottom=0)

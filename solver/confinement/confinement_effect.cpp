@@ -29,8 +29,7 @@ ConfinementEffect::ConfinementEffect(std::size_t dp_set, std::size_t cell_set, c
     throw std::invalid_argument("confinement: the DPs and the cells need two point sets");
   if (!(params.close_fraction >= 0.0))
     throw std::invalid_argument("confinement: close_fraction must be >= 0");
-  require_edge_rule(relaxed, params.c_star_um);
-  rest_hole_um_ = largest_hole(relaxed.nodes, relaxed.triangles).radius_um;
+  rest_hole_um_ = require_edge_rule(relaxed, params.c_star_um).max_gap_um;
 }
 
 ConfinementEffect::Sets ConfinementEffect::sets(const World& world) const {

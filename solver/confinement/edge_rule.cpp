@@ -61,9 +61,10 @@ EdgeRule check_edge_rule(const Mesh& relaxed, double c_star_um) {
   return r;
 }
 
-void require_edge_rule(const Mesh& relaxed, double c_star_um) {
-  const EdgeRule r = check_edge_rule(relaxed, c_star_um);
+EdgeRule require_edge_rule(const Mesh& relaxed, double c_star_um) {
+  EdgeRule r = check_edge_rule(relaxed, c_star_um);
   if (!r.holds) throw std::invalid_argument("confinement: " + r.message);
+  return r;
 }
 
 }  // namespace cytosol::confinement

@@ -42,7 +42,7 @@ struct EdgeRule {
 
 EdgeRule check_edge_rule(const Mesh& relaxed, double c_star_um);
 
-// Throws std::invalid_argument with the rule's message unless it holds.
-void require_edge_rule(const Mesh& relaxed, double c_star_um);
+// Throws std::invalid_argument with the rule's message unless it holds; else returns it.
+EdgeRule require_edge_rule(const Mesh& relaxed, double c_star_um);
 
 }  // namespace cytosol::confinement
