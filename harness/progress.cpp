@@ -17,17 +17,22 @@ PointCheckpoint& Progress::checkpoint() {
 
 void Progress::begin(std::int64_t total_steps) {
   total_ = total_steps;
-  start_ = last_ = Clock::now();
+  first_step_ = -1;
 }
 
-void Progress::update(std::int64_t step) {
+void Progress::update(std::int64_t step, Clock::time_point now) {
   if (!enabled_) return;
-  const auto now = Clock::now();
+  if (first_step_ < 0) {
+    first_step_ = step;
+    start_ = last_ = now;
+    return;
+  }
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   if (elapsed < kQuietFor_s || std::chrono::duration<double>(now - last_).count() < kEvery_s)
     return;
   last_ = now;
-  const double rate = step / elapsed;
+  const double rate = static_cast<double>(step - first_step_) / elapsed;
+  if (!(rate > 0.0)) return;
   if (total_ > 0)
     std::fprintf(stderr, "  %s step %lld/%lld, %.0f steps/s, %.0f s left (at most)\n", label_.c_str(),
                  static_cast<long long>(step), static_cast<long long>(total_), rate,

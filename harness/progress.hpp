@@ -14,19 +14,22 @@ class Progress {
   explicit Progress(std::string label = {}, bool enabled = true)
       : label_(std::move(label)), enabled_(enabled) {}
   void set_label(std::string label) { label_ = std::move(label); }
-  // Starts timing a stage of `total_steps` (0 when unknown).
+  using Clock = std::chrono::steady_clock;
+  // Starts a stage of `total_steps` (0 when unknown). Its clock starts at the first
+  // update, so that a run resumed at a checkpoint's step counts only the steps it ran.
   void begin(std::int64_t total_steps);
-  void update(std::int64_t step);
+  void update(std::int64_t step) { update(step, Clock::now()); }
+  void update(std::int64_t step, Clock::time_point now);
   // The runner's in-point checkpoint (harness/checkpoint.hpp); an inert one when unset.
   void set_checkpoint(PointCheckpoint* c) { checkpoint_ = c; }
   PointCheckpoint& checkpoint();
 
  private:
-  using Clock = std::chrono::steady_clock;
   std::string label_;
   bool enabled_;
   PointCheckpoint* checkpoint_ = nullptr;
   std::int64_t total_ = 0;
+  std::int64_t first_step_ = -1;  // the stage's first update; -1 before it
   Clock::time_point start_{}, last_{};
 };
 
