@@ -8,12 +8,19 @@
 
 #include "harness/protocols/cytosol_setup.hpp"
 #include "harness/protocols/registry.hpp"
+#include "solver/confinement/accessible_volume.hpp"
 #include "solver/confinement/cell_overlap.hpp"
+#include "solver/core/ball.hpp"
 #include "solver/mesh/make_rbc.hpp"
+#include "solver/mesh/measures.hpp"
 #include "solver/particles/seeding.hpp"
 
 namespace cytosol::harness {
 namespace {
+
+// The grid of the accessible volume, 0.1 r_h at Table 3's r_h: the 1002-node RBC's fraction
+// at c* 2 r_h reads 0.5313 on it and on a grid of 0.01 um.
+constexpr double kAccessibleSpacing_um = 0.02;
 
 PointOutcome run(const Params& p, Progress& progress) {
   const double L = p.num("box_um"), r_h = p.num("r_h_um"), phi = p.num("phi");
@@ -70,6 +77,13 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["converged_fraction"] = static_cast<double>(converged) / reps;
   out.measured["iterations_mean"] = iterations / reps;
   out.measured["leaks"] = static_cast<double>(leaks);
+  if (in_rbc) {
+    const double v_cell = area_and_volume(rbc).volume_um3;
+    const double v_free = confinement::accessible_volume_um3(
+        rbc.nodes, rbc.triangles, cell_params.membrane.c_star_um, kAccessibleSpacing_um);
+    out.measured["accessible_volume_rel"] = v_free / v_cell;
+    out.measured["phi_accessible"] = static_cast<double>(n) * ball_volume(p.num("r_h_um")) / v_free;
+  }
   out.series = {{"d_min_um", d_min_each}, {"n_pairs", n_pairs_each}};
   return out;
 }
@@ -106,6 +120,11 @@ ProtocolSpec phi_overlap_protocol() {
       {"converged_fraction", "", "fraction of relaxations that met the force tolerance"},
       {"iterations_mean", "", "mean relaxation iterations"},
       {"leaks", "", "DPs outside the cell after relaxation, summed over replications (rbc)"},
+      {"accessible_volume_rel", "",
+       "the cell's volume a DP centre reaches farther than c* from every node, over the "
+       "cell's (rbc)"},
+      {"phi_accessible", "",
+       "the DPs' volume over the accessible volume: their packing where they can be (rbc)"},
   };
   s.run = run;
   return s;

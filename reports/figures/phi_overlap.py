@@ -31,3 +31,22 @@ def overlap(result, refs, fig):
         ax.set_xlabel("phi")
         ax.set_ylabel(axis_label(measure))
         ax.legend(fontsize=7)
+
+
+@figure("phi_overlap_rbc", size=(10, 4.2),
+        caption="The DPs' room in the RBC: the fraction of the cell's volume a DP centre reaches farther than c* "
+                "from every node, against c* (left), and the overlapping pairs against the DPs' volume over "
+                "that room (right), per c*: where the seedings jam depends on the room, whatever c*.")
+def room(result, refs, fig):
+    f = points_with(result, "c_star_r_h", "accessible_volume_rel", "phi_accessible", "n_pairs")
+    left, right = fig.subplots(1, 2)
+    rooms = f.drop_duplicates("c_star_r_h").sort_values("c_star_r_h")
+    left.plot(rooms["c_star_r_h"], rooms["accessible_volume_rel"], "o-")
+    for label, g in groups(f, ["c_star_r_h"]):
+        g = g.sort_values("phi_accessible")
+        right.plot(g["phi_accessible"], g["n_pairs"], "o-", label=label)
+    left.set_xlabel(axis_label("c_star_r_h"))
+    left.set_ylabel(axis_label("accessible_volume_rel"))
+    right.set_xlabel(axis_label("phi_accessible"))
+    right.set_ylabel(axis_label("n_pairs"))
+    right.legend(fontsize=7)
