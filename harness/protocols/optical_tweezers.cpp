@@ -12,7 +12,9 @@
 #include "harness/measure/steady_state.hpp"
 #include "harness/protocols/registry.hpp"
 #include "harness/protocols/tweezers_setup.hpp"
+#include "solver/confinement/accessible_volume.hpp"
 #include "solver/confinement/edge_rule.hpp"
+#include "solver/core/ball.hpp"
 #include "solver/mesh/measures.hpp"
 #include "solver/particles/measures.hpp"
 #include "solver/scene/scene.hpp"
@@ -35,6 +37,17 @@ Diameters diameters(const PointSet& nodes) {
 double release_ratio(double lambda, double lambda_max) {
   const double l2 = lambda * lambda, m2 = lambda_max * lambda_max;
   return (l2 - 1) * (m2 + 1) / ((l2 + 1) * (m2 - 1));
+}
+
+// The DPs' volume over the volume their centres reach free of the inner repulsion, in the
+// cell as its nodes are (accessible_volume.hpp): the room its shape leaves them.
+double phi_accessible(const Params& p, std::span<const Vec3> nodes, const TweezersScene& tw,
+                      std::size_t n_dps) {
+  const double r_h = p.num("r_h_um");
+  const double v = confinement::accessible_volume_um3(nodes, tw.mesh.triangles,
+                                                      tw.dps->confinement->params().c_star_um,
+                                                      confinement::accessible_grid_um(r_h));
+  return static_cast<double>(n_dps) * ball_volume(r_h) / v;
 }
 
 PointOutcome run(const Params& p, Progress& progress) {
@@ -82,6 +95,7 @@ PointOutcome run(const Params& p, Progress& progress) {
       stretch["pairs"] = particles::measure_overlap(scene.world.domain, dps, p.num("r_h_um")).n_pairs;
       // The edge rule is checked at rest; the load and the DPs' pressure open the triangles.
       stretch["hole_um"] = confinement::largest_hole(nodes.x, tw.mesh.triangles).radius_um;
+      stretch["phi_accessible"] = phi_accessible(p, nodes.x, tw, dps.size());
     }
   }
 
@@ -139,6 +153,9 @@ PointOutcome run(const Params& p, Progress& progress) {
     out.measured["seed_d_min_um"] = tw.dps->seed.d_min_um;
     out.measured["seed_pairs"] = double(tw.dps->seed.n_pairs);
     out.measured["pairs_stretched"] = stretch.at("pairs");
+    out.measured["phi_accessible_rest"] =
+        phi_accessible(p, tw.mesh.nodes, tw, scene.world.points[tw.dps->set].size());
+    out.measured["phi_accessible_stretched"] = stretch.at("phi_accessible");
     out.measured["dp_coupling_gamma_fg_us"] = tw.dps->gamma;
     out.measured["leaks_stretched"] = stretch.at("leaks");
     out.measured["hole_stretched_um"] = stretch.at("hole_um");
@@ -194,6 +211,10 @@ ProtocolSpec optical_tweezers_protocol() {
       {"seed_d_min_um", "um", "closest DP pair of the relaxed seeding"},
       {"seed_pairs", "", "DP pairs closer than 2 r_h in the relaxed seeding (Table 3's n_pairs)"},
       {"pairs_stretched", "", "DP pairs closer than 2 r_h at the end of the stretch"},
+      {"phi_accessible_rest", "",
+       "the DPs' volume over the relaxed cell's volume their centres reach farther than c* "
+       "from every node (phi_overlap's phi_accessible)"},
+      {"phi_accessible_stretched", "", "the same in the cell at the end of the stretch"},
       {"dp_coupling_gamma_fg_us", "nN s/m", "DP-fluid friction"},
       {"leaks_stretched", "", "DPs outside the cell at the end of the stretch"},
       {"leaks_released", "", "DPs outside the cell at the end of the release"},

@@ -18,10 +18,6 @@
 namespace cytosol::harness {
 namespace {
 
-// The grid of the accessible volume, 0.1 r_h at Table 3's r_h: the 1002-node RBC's fraction
-// at c* 2 r_h reads 0.5313 on it and on a grid of 0.01 um.
-constexpr double kAccessibleSpacing_um = 0.02;
-
 PointOutcome run(const Params& p, Progress& progress) {
   const double L = p.num("box_um"), r_h = p.num("r_h_um"), phi = p.num("phi");
   Domain box;
@@ -79,8 +75,9 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["leaks"] = static_cast<double>(leaks);
   if (in_rbc) {
     const double v_cell = area_and_volume(rbc).volume_um3;
-    const double v_free = confinement::accessible_volume_um3(
-        rbc.nodes, rbc.triangles, cell_params.membrane.c_star_um, kAccessibleSpacing_um);
+    const double v_free =
+        confinement::accessible_volume_um3(rbc.nodes, rbc.triangles, cell_params.membrane.c_star_um,
+                                           confinement::accessible_grid_um(p.num("r_h_um")));
     out.measured["accessible_volume_rel"] = v_free / v_cell;
     out.measured["phi_accessible"] = static_cast<double>(n) * ball_volume(p.num("r_h_um")) / v_free;
   }

@@ -15,4 +15,8 @@ namespace cytosol::confinement {
 double accessible_volume_um3(std::span<const Vec3> nodes, std::span<const Triangle> triangles,
                              double c_star_um, double spacing_um);
 
+// The grid for DPs of radius r_h: 0.1 r_h. The 1002-node RBC's fraction at c* 2 r_h reads
+// 0.5313 on it and on a grid of 0.05 r_h.
+inline double accessible_grid_um(double r_h_um) { return 0.1 * r_h_um; }
+
 }  // namespace cytosol::confinement
