@@ -77,9 +77,9 @@ PointOutcome run(const Params& p, Progress& progress) {
     const double v_cell = area_and_volume(rbc).volume_um3;
     const double v_free =
         confinement::accessible_volume_um3(rbc.nodes, rbc.triangles, cell_params.membrane.c_star_um,
-                                           confinement::accessible_grid_um(p.num("r_h_um")));
+                                           confinement::accessible_grid_um(r_h));
     out.measured["accessible_volume_rel"] = v_free / v_cell;
-    out.measured["phi_accessible"] = static_cast<double>(n) * ball_volume(p.num("r_h_um")) / v_free;
+    out.measured["phi_accessible"] = static_cast<double>(n) * ball_volume(r_h) / v_free;
   }
   out.series = {{"d_min_um", d_min_each}, {"n_pairs", n_pairs_each}};
   return out;

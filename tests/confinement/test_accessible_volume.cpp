@@ -2,18 +2,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 #include "solver/confinement/accessible_volume.hpp"
 #include "solver/confinement/edge_rule.hpp"
+#include "solver/core/ball.hpp"
 #include "solver/mesh/make_sphere.hpp"
 #include "solver/mesh/measures.hpp"
 
 namespace cytosol::confinement {
 namespace {
-
-double ball(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
 
 TEST(AccessibleVolume, WithoutACutoffItIsTheCellsVolume) {
   const Mesh m = make_sphere(3.0, 1002);
@@ -29,8 +27,8 @@ TEST(AccessibleVolume, InASphereItIsTheBallTheCutoffLeaves) {
   const Mesh m = make_sphere(R, 1002);
   const double rho = largest_hole(m.nodes, m.triangles).radius_um;
   const double v = accessible_volume_um3(m.nodes, m.triangles, c_star, 0.05);
-  EXPECT_GT(v, 0.99 * ball(R - c_star));
-  EXPECT_LT(v, 1.01 * ball(R - std::sqrt(c_star * c_star - rho * rho)));
+  EXPECT_GT(v, 0.99 * ball_volume(R - c_star));
+  EXPECT_LT(v, 1.01 * ball_volume(R - std::sqrt(c_star * c_star - rho * rho)));
 }
 
 TEST(AccessibleVolume, ShrinksAsTheCutoffGrows) {
