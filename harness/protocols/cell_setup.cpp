@@ -76,9 +76,8 @@ Cell add_cell(Scene& scene, const Params& p, const Mesh& mesh, const Vec3& centr
   c.volume_um3 = av.volume_um3;
   c.mean_edge_um = mean_edge_length(mesh);
   const double rho = p.num("density_fg_um3"), nu = p.num("viscosity_mPas") / rho;
-  c.gamma = p.str("coupling_rule") == "busik2018"
-                ? busik2018_gamma(static_cast<int>(mesh.nodes.size()), c.area_um2, nu, rho)
-                : p.num("coupling_fg_us");
+  c.gamma_rule = busik2018_gamma(static_cast<int>(mesh.nodes.size()), c.area_um2, nu, rho);
+  c.gamma = p.str("coupling_rule") == "busik2018" ? c.gamma_rule : p.num("coupling_fg_us");
   return c;
 }
 

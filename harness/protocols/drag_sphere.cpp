@@ -32,6 +32,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   // This point's own fit of the series (a alone); the result's summary fits a and b over the sweep.
   out.measured["correction_a"] = fit_boundary_correction({R / L}, {ratio}).a;
   out.measured["coupling_gamma_fg_us"] = d.sphere.gamma;
+  out.measured["coupling_gamma_rule_fg_us"] = d.sphere.gamma_rule;
   const double slip = d.v_term_um_us - d.u_term_um_us;
   out.measured["slip_mm_s"] = slip * 1e3;
   out.measured["coupling_force_share"] = coupling_force_share(d.sphere, slip, p.num("force_nN"));
@@ -155,6 +156,9 @@ ProtocolSpec drag_sphere_protocol() {
        "a of v/v_inf = 1 - a R/L fitted to this point alone "
        "(harness/measure/boundary_correction.hpp)"},
       {"coupling_gamma_fg_us", "nN s/m", "IB-DC friction per node used"},
+      {"coupling_gamma_rule_fg_us", "nN s/m",
+       "IB-DC friction per node the group's rule gives this mesh "
+       "(solver/coupling/friction_rules.hpp)"},
       {"slip_mm_s", "mm/s",
        "the nodes' velocity minus the fluid's at the nodes, at the end: F / (N gamma) when "
        "terminal, part of v_term (harness/measure/fluid_at_points.hpp)"},

@@ -147,6 +147,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["stretch_halfway_rel"] = stretch.at("halfway_rel");
   out.measured["stretch_ms"] = 1e-3 * scene.world.dt_us * stretch.at("steps").get<double>();
   out.measured["coupling_gamma_fg_us"] = tw.cell.gamma;
+  out.measured["coupling_gamma_rule_fg_us"] = tw.cell.gamma_rule;
   out.measured["loaded_nodes_per_end"] = double(loaded_per_end);
   if (tw.dps) {
     out.measured["n_dps"] = double(scene.world.points[tw.dps->set].size());
@@ -206,6 +207,9 @@ ProtocolSpec optical_tweezers_protocol() {
       {"stretch_halfway_rel", "", "relative change of d_a since half the stretch"},
       {"stretch_ms", "ms", "time under the load until the stretch stopped"},
       {"coupling_gamma_fg_us", "nN s/m", "IB-DC friction per node"},
+      {"coupling_gamma_rule_fg_us", "nN s/m",
+       "IB-DC friction per node the group's rule gives this mesh "
+       "(solver/coupling/friction_rules.hpp)"},
       {"loaded_nodes_per_end", "", "nodes sharing each end's force"},
       {"n_dps", "", "DPs in the cell (with particles)"},
       {"seed_d_min_um", "um", "closest DP pair of the relaxed seeding"},

@@ -2,12 +2,12 @@
 
 from figures import figure
 from names import number
-from plotting import points_with
+from plotting import points_with, rule_friction
 
 
 @figure("stokes_drag_friction",
         caption="Terminal velocity of the dragged sphere against the IB-DC friction per node, one line per box L; "
-                "dashed: the paper's Table 2 at the same box. The group's rule gives this sphere 1.46 nN s/m.")
+                "dashed: the paper's Table 2 at the same box; dotted: the friction the group's rule gives this sphere.")
 def v_term_against_friction(result, refs, fig):
     frame = points_with(result, "coupling_fg_us", "box_um", "terminal_velocity_mm_s")
     ax = fig.subplots()
@@ -17,6 +17,7 @@ def v_term_against_friction(result, refs, fig):
         v = refs.value(f"table2.v_term_mm_s.L{int(L)}", None)
         if v:
             ax.axhline(v, ls="--", lw=1, color=line.get_color(), label=f"Table 2, L = {number(L)} µm")
+    rule_friction(ax, frame)
     ax.set_xlabel("IB-DC friction per node (nN s/m)")
     ax.set_ylabel("v_term (mm/s)")
     ax.legend(fontsize=7)

@@ -236,7 +236,8 @@ def rbc_release_membrane_viscosity(tier="full"):
 
 def stokes_drag_friction(tier="full"):
     points = [point({"box_um": L, "coupling_fg_us": g, "coupling_rule": "fixed"},
-                    {"terminal_velocity_mm_s": ref(f"table2.v_term_mm_s.L{L}") * (2.0 / g) ** 0.15},
+                    {"terminal_velocity_mm_s": ref(f"table2.v_term_mm_s.L{L}") * (2.0 / g) ** 0.15,
+                     "coupling_gamma_rule_fg_us": 1.46},
                     effects=("fluid", "membrane", "coupling"), wall_s=20.0 * L / 50)
               for L, g in ((50, 0.7), (50, 1.46), (50, 2.0), (50, 3.0), (100, 2.0))]
     checks = [check("terminal_velocity_mm_s", points[2]["measured"]["terminal_velocity_mm_s"],
@@ -246,7 +247,8 @@ def stokes_drag_friction(tier="full"):
 
 def rbc_release_friction(tier="full"):
     points = [point({"coupling_fg_us": g, "coupling_rule": "fixed", "force_nN": 0.192, "phi": 0.0},
-                    {"t_c_s": 3.5e-3 * g / (g + 0.5), "t_c_free_s": 2.7e-3 * g / (g + 0.5)},
+                    {"t_c_s": 3.5e-3 * g / (g + 0.5), "t_c_free_s": 2.7e-3 * g / (g + 0.5),
+                     "coupling_gamma_rule_fg_us": 0.485},
                     effects=("fluid", "membrane", "coupling"), wall_s=150.0)
               for g in (0.485, 1.0, 1.5, 2.0)]
     points.append(point({"coupling_fg_us": 2.0, "coupling_rule": "fixed", "force_nN": 0.192, "phi": 0.485},
