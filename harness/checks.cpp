@@ -57,7 +57,9 @@ CheckResult evaluate_one(const Check& k, const CheckResult& base, const json& po
     if (k.n_sigma) {
       const std::string se = k.measure + "_stderr";
       const double s = measured.contains(se) ? measured[se].get<double>() : NAN;
-      ok = ok && within_sigma(m, ref, s, *k.n_sigma);
+      // A reference that is itself a noisy measurement (another code's) gives its own error.
+      const double s_ref = refs.at(k.reference).value("stderr", 0.0);
+      ok = ok && within_sigma(m, ref, std::hypot(s, s_ref), *k.n_sigma);
     }
   }
   if (k.xfail.empty())

@@ -8,7 +8,7 @@ namespace cytosol::harness {
 References::References(const std::string& dir) {
   namespace fs = std::filesystem;
   if (!fs::is_directory(dir)) throw CaseError(dir + ": reference directory not found");
-  for (const auto& file : fs::directory_iterator(dir)) {
+  for (const auto& file : fs::recursive_directory_iterator(dir)) {
     if (file.path().extension() != ".json") continue;
     std::ifstream in(file.path());
     json doc;

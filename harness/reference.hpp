@@ -8,7 +8,8 @@ namespace cytosol::harness {
 
 class References {
  public:
-  // Loads every reference/*.json under `dir`; entry names must be unique.
+  // Loads every .json under `dir` and its folders (reference/paper.json,
+  // reference/espresso/*.json); entry names must be unique.
   explicit References(const std::string& dir);
   bool has(const std::string& name) const { return entries_.contains(name); }
   const json& at(const std::string& name) const { return entries_.at(name); }

@@ -6,6 +6,7 @@ from datetime import datetime, timezone
 import accuracy
 import compare
 import figures
+import peer
 import plotting
 from blocks import Heading, Image, Link, Para, Report, Table
 from names import axis_label, difference, is_number, number, seconds, settings
@@ -192,7 +193,8 @@ def build(results, refs, out_dir, results_dir, findings=None, baseline_dir=None)
     commits = sorted({r.data.get("commit", "?") for r in results})
     report = Report("cytosol: reproduction report")
     report.add(Para(f"Results from {results_dir} ({', '.join(commits) or 'no results'}), written {when}."))
-    report.add(*summary(results), *regressions(findings or [], baseline_dir), *cases(results),
+    report.add(*summary(results), *peer.section(results, refs), *regressions(findings or [], baseline_dir),
+               *cases(results),
                *model_changes(results))
     for r in results:
         report.add(*result_section(r, refs, out_dir))

@@ -147,17 +147,26 @@ def varying(result):
 
 
 class References:
-    """reference/*.json: {name: {value | bounds, unit, where: {table, row, column}, note?}}.
+    """reference/**/*.json: {name: {value | bounds, unit, where: {table, row, column}, note?}}.
 
-    path: one file, or a directory whose every .json is read, as the runner reads them."""
+    path: one file, or a directory whose every .json, in it and its folders (the ESPResSo
+    references in reference/espresso/), is read, as the runner reads them."""
 
     def __init__(self, path=None):
         self.entries = {}
+        self.peer_points = []  # the ESPResSo points of reference/espresso/ (bench/peers/espresso/run)
         path = Path(path) if path else None
-        files = sorted(path.glob("*.json")) if path and path.is_dir() else [path] if path and path.exists() else []
+        files = sorted(path.rglob("*.json")) if path and path.is_dir() else [path] if path and path.exists() else []
         for file in files:
             with open(file) as f:
-                self.entries.update(json.load(f).get("entries", {}))
+                doc = json.load(f)
+            self.entries.update(doc.get("entries", {}))
+            self.peer_points += doc.get("points", [])
+
+    def peer_point(self, case, parameters):
+        """The stored ESPResSo point of `case` whose match selects these parameters, or None."""
+        return next((p for p in self.peer_points
+                     if p.get("case") == case and matches(p.get("match"), parameters)), None)
 
     def value(self, name, default=math.nan):
         return self.entries.get(name, {}).get("value", default)

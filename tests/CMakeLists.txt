@@ -32,7 +32,7 @@ add_subdirectory(reproduction)
 
 # The Python report (label `report`): unit tests on synthetic results, and a
 # headless-Chromium check of the rendered page (skipped when Chromium is absent).
-add_test(NAME report.unit COMMAND /usr/bin/python3 -m unittest test_report test_regressions test_model_change
+add_test(NAME report.unit COMMAND /usr/bin/python3 -m unittest test_report test_regressions test_model_change test_peer
                                   test_plotting
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/report)
 add_test(NAME report.browser COMMAND /usr/bin/python3 -m unittest test_browser

@@ -1,5 +1,6 @@
 #include "harness/protocols/cell_setup.hpp"
 
+#include "harness/io/mesh_io.hpp"
 #include "solver/coupling/friction_rules.hpp"
 #include "solver/membrane/cell_points.hpp"
 #include "solver/membrane/membrane_effect.hpp"
@@ -34,23 +35,63 @@ std::vector<KeySpec> membrane_parameters(const MembraneParams& d, const std::str
   };
 }
 
+namespace {
+
+KeySpec mesh_file_key(const std::string& nodes_key) {
+  return text("mesh_file", "",
+              "read the mesh from this file (.off, or a PyOIF prefix P for Pnodes.dat and "
+              "Ptriangles.dat; a relative path from the working directory) in place of the "
+              "generator, so that another code can run the very same nodes and triangles; its "
+              "node count must be " +
+                  nodes_key);
+}
+
+// The mesh_file's mesh where one is named (its node count checked against `nodes_key`), else
+// the generator's.
+template <class Generate>
+Mesh mesh_of(const Params& p, const std::string& nodes_key, Generate generate) {
+  const std::string file = p.str("mesh_file");
+  if (file.empty()) return generate();
+  Mesh mesh;
+  try {
+    mesh = read_mesh(file);
+  } catch (const MeshFileError& e) {
+    throw BadInput(std::string("mesh_file: ") + e.what());
+  }
+  if (static_cast<int>(mesh.nodes.size()) != p.integer(nodes_key))
+    throw BadInput("mesh_file: " + file + " has " + std::to_string(mesh.nodes.size()) +
+                   " nodes, expected " + nodes_key + " = " + std::to_string(p.integer(nodes_key)));
+  return mesh;
+}
+
+}  // namespace
+
 std::vector<KeySpec> sphere_parameters() {
   return {
       positive("sphere_radius_um", "um", 3.0, "sphere radius R (Section 5.2.2: 3 um)", 1e3),
-      integer("sphere_nodes", 304, "mesh nodes (Table A2: 304, mean edge 0.66 um at R = 3)", 12, 1e7),
+      integer("sphere_nodes", 304, "mesh nodes (Table A2: 304, mean edge 0.66 um at R = 3)", 12,
+              1e7),
+      mesh_file_key("sphere_nodes"),
   };
 }
 
-Mesh sphere_mesh(const Params& p) { return make_sphere(p.num("sphere_radius_um"), p.integer("sphere_nodes")); }
+Mesh sphere_mesh(const Params& p) {
+  return mesh_of(p, "sphere_nodes",
+                 [&] { return make_sphere(p.num("sphere_radius_um"), p.integer("sphere_nodes")); });
+}
 
 std::vector<KeySpec> rbc_parameters() {
   return {
       integer("rbc_nodes", 1002, "mesh nodes (Table A2: 1002, mean edge 0.4 um)", 12, 1e7),
       positive("rbc_diameter_um", "um", 7.82, "Evans-Fung diameter (Section 6: 7.82 um)", 1e3),
+      mesh_file_key("rbc_nodes"),
   };
 }
 
-Mesh rbc_mesh(const Params& p) { return make_rbc(p.integer("rbc_nodes"), p.num("rbc_diameter_um")); }
+Mesh rbc_mesh(const Params& p) {
+  return mesh_of(p, "rbc_nodes",
+                 [&] { return make_rbc(p.integer("rbc_nodes"), p.num("rbc_diameter_um")); });
+}
 
 Cell add_cell(Scene& scene, const Params& p, const Mesh& mesh, const Vec3& centre_um) {
   MembraneParams mp;

@@ -15,10 +15,10 @@ namespace cytosol::harness {
 // k_s, k_b, k_al, k_ag, k_v (defaults: `table_a2`, named `column` in the docs),
 // k_visc, node mass and the coupling rule.
 std::vector<KeySpec> membrane_parameters(const MembraneParams& table_a2, const std::string& column);
-// sphere_radius_um, sphere_nodes
+// sphere_radius_um, sphere_nodes, mesh_file (read in place of the generator where given)
 std::vector<KeySpec> sphere_parameters();
 Mesh sphere_mesh(const Params& p);
-// rbc_nodes, rbc_diameter_um
+// rbc_nodes, rbc_diameter_um, mesh_file
 std::vector<KeySpec> rbc_parameters();
 Mesh rbc_mesh(const Params& p);
 

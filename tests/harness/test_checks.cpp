@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "harness/checks.hpp"
+#include "harness/protocol.hpp"
+#include "harness/reference.hpp"
+#include "scratch_dir.hpp"
 
 using namespace cytosol::harness;
 
@@ -103,3 +107,35 @@ TEST(Ordering, ConstantHoldsEveryPointWithinItsToleranceOfTheFirst) {
   d["checks"][0].erase("rel");
   EXPECT_THROW(parse_case(d, "cases/demo.json", refs()), CaseError);  // constant needs a tolerance
 }
+
+namespace {
+
+class SigmaReferences : public ScratchDir {};
+
+// A reference that is itself a measurement (another code's, with its stderr) widens an n_sigma
+// check by its own error in quadrature; one without stays the measured error alone.
+TEST_F(SigmaReferences, CombineTheReferencesOwnStandardError) {
+  {
+    std::ofstream f(dir / "refs.json");
+    f << R"({"entries": {"peer.eta": {"value": 1.0, "stderr": 0.1}, "paper.eta": {"value": 1.0}}})";
+  }
+  const References refs(dir.string());
+  Case c;
+  c.protocol = find_protocol("parallel_plates");
+  for (const char* name : {"peer.eta", "paper.eta"}) {
+    Check k;
+    k.measure = "viscosity_mPas";
+    k.reference = name;
+    k.n_sigma = 2.0;
+    c.checks.push_back(k);
+  }
+  const json points =
+      json::array({{{"parameters", json::object()},
+                    {"measured", {{"viscosity_mPas", 1.25}, {"viscosity_mPas_stderr", 0.1}}}}});
+  const auto r = evaluate_checks(c, refs, points);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[0].status, Status::pass);  // |0.25| <= 2 hypot(0.1, 0.1) = 0.283
+  EXPECT_EQ(r[1].status, Status::fail);  // |0.25| > 2 * 0.1
+}
+
+}  // namespace

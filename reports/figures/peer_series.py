@@ -1,0 +1,39 @@
+"""cytosol's series beside ESPResSo 4.2.2's on the same scene (reference/espresso/): the whole
+approach and decay, not only the numbers read from them."""
+
+from figures import figure
+from names import axis_label
+
+# the series each protocol's scene records in both codes: (x, y, x scale, x label)
+SERIES = {"drag_sphere": [("t_us", "v_mm_s", 1e-3, "t (ms)")],
+          "optical_tweezers": [("t_us", "d_a_um", 1e-3, "t (ms), stretch"), ("t_s", "ratio", 1e3, "t (ms), release")]}
+
+
+def pairs(result, refs):
+    """[(cytosol point, ESPResSo point)] for the points that ran in both codes."""
+    out = [(p, refs.peer_point(result.case, p.get("parameters", {}))) for p in result.points]
+    return [(c, e) for c, e in out if e is not None]
+
+
+@figure("stokes_drag_box_sweep", "stokes_drag_friction", "rbc_release", "rbc_release_friction", "rbc_stretching",
+        caption="The same scene in both codes, whole series: cytosol (solid) and ESPResSo 4.2.2, the paper's "
+                "software (dashed), one colour per point; what the checks against ESPResSo read at the end.")
+def against_espresso(result, refs, fig):
+    both = pairs(result, refs)
+    if not both:
+        return False  # no point of this result ran in ESPResSo (bench/peers/espresso/run)
+    kinds = [k for k in SERIES.get(result.data.get("protocol"), [])
+             if any(k[1] in c.get("series", {}) for c, _ in both)]
+    if not kinds:
+        return False
+    axes = fig.subplots(1, len(kinds), squeeze=False)[0]
+    for ax, (x, y, scale, xlabel) in zip(axes, kinds):
+        for i, (c, e) in enumerate(both):
+            colour = f"C{i % 10}"
+            for point, style, code in ((c, "-", "cytosol"), (e, "--", "ESPResSo")):
+                s = point.get("series", {})
+                if x in s and y in s:
+                    ax.plot([t * scale for t in s[x]], s[y], style, color=colour, label=f"{code}, {e['tag']}")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(axis_label(y))
+        ax.legend(fontsize=6)
