@@ -12,6 +12,7 @@ Verdicts:
 
 from collections import Counter, defaultdict
 
+import compare
 from blocks import Heading, Para, Table
 from names import difference, number, settings
 from results import canonical, checked_at
@@ -53,7 +54,11 @@ def section(results, refs):
     """The report's section: the verdict counts per paper table, then every ESPResSo check beside the
     paper's number where one judged the same point."""
     paired = rows(results, refs)
-    paper_of = {id(p): (c, v) for _r, c, _at, p, v, _t in paired if p is not None}
+    # Where several paper checks judged the peer's point (a value and a range), the first with a value.
+    paper_of = {}
+    for _r, c, _at, p, v, _t in paired:
+        if p is not None and (id(p) not in paper_of or paper_of[id(p)][0].get("reference") is None):
+            paper_of[id(p)] = (c, v)
     side = [(r, c, at) for r in results for c, at in checked_at(r) if is_peer(c) and c.get("status") != "SKIP"]
     out = [Heading("Against the paper's software (ESPResSo 4.2.2, same scene)")]
     if not side:
@@ -67,9 +72,12 @@ def section(results, refs):
     detail = []
     for r, c, at in side:
         paper, v = paper_of.get(id(c), (None, "no paper number here"))
-        detail.append([r.name, c.get("measure", ""), settings(at), number(paper.get("reference")) if paper else "–",
+        detail.append([r.name, c.get("measure", ""), settings(compare.shown_at(r, at)),
+                       number(paper.get("reference")) if paper else "–",
                        number(c.get("reference")), number(c.get("measured")), c.get("unit", ""),
-                       difference(c.get("measured"), c.get("reference")), c.get("status", ""), v])
+                       difference(c.get("measured"), c.get("reference")), c.get("status", ""), v,
+                       c.get("xfail", "")])
     out.append(Table(["result", "measure", "at", "paper", "ESPResSo, same scene", "cytosol", "unit",
-                      "cytosol - ESPResSo", "status", "verdict"], detail, id="peer-rows"))
+                      "cytosol - ESPResSo", "status", "verdict", "the difference's cause (xfail)"], detail,
+                     id="peer-rows"))
     return out

@@ -55,7 +55,7 @@ class PeerTest(unittest.TestCase):
         table = self.refs.entries["table2.v_term_mm_s.L50"]["where"]["table"]
         self.assertEqual(counts.rows, [[table, "0", "1", "0", "0"]])
         self.assertEqual(len(detail.rows), 1)
-        self.assertEqual(detail.rows[0][-1], "the paper's setup")
+        self.assertEqual(detail.rows[0][-2], "the paper's setup")
 
     def test_no_peer_checks_says_so(self):
         blocks = peer.section([result([paper_check("PASS")])], self.refs)
