@@ -21,7 +21,7 @@ std::vector<KeySpec> fluid_parameters() {
              "how TRT relaxes the odd (kinetic) moments: magic, tau- from the magic parameter; "
              "espresso42, fully each step (tau- = 1, magic (tau - 1/2) / 2), as ESPResSo 4.2's "
              "default lattice does (gamma_odd = 0), the paper's software: its walls' position "
-             "and a coupled object's drag then depend on tau (bench/peers/espresso/README.md)"),
+             "and a coupled object's drag then depend on tau (docs/findings/espresso.md)"),
       choice("precision", {"f64", "f32"}, "f64", "storage precision of the populations"),
   };
 }
