@@ -166,7 +166,7 @@ class References:
     def peer_point(self, case, parameters):
         """The stored ESPResSo point of `case` whose match selects these parameters, or None."""
         return next((p for p in self.peer_points
-                     if p.get("case") == case and matches(p.get("match"), parameters)), None)
+                     if p.get("case") == case and p.get("match") and matches(p["match"], parameters)), None)
 
     def value(self, name, default=math.nan):
         return self.entries.get(name, {}).get("value", default)
