@@ -163,10 +163,12 @@ class References:
             self.entries.update(doc.get("entries", {}))
             self.peer_points += doc.get("points", [])
 
-    def peer_point(self, case, parameters):
-        """The stored ESPResSo point of `case` whose match selects these parameters, or None."""
+    def peer_point(self, case, parameters, scene=None):
+        """The stored ESPResSo point of `case` (of `scene`, where given: one cytosol point may be
+        rebuilt as several scenes) whose match selects these parameters, or None."""
         return next((p for p in self.peer_points
-                     if p.get("case") == case and p.get("match") and matches(p["match"], parameters)), None)
+                     if p.get("case") == case and p.get("match") and matches(p["match"], parameters)
+                     and scene in (None, p.get("scene"))), None)
 
     def value(self, name, default=math.nan):
         return self.entries.get(name, {}).get("value", default)

@@ -2,46 +2,27 @@
 
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <string>
 
-#include "harness/io/seeding_io.hpp"
 #include "harness/protocols/dp_setup.hpp"
 #include "solver/confinement/cell_seeding.hpp"
 #include "solver/particles/measures.hpp"
 
 namespace cytosol::harness {
-namespace {
-
-// What a seeding was made with, as the mismatch message lists it.
-std::string provenance(double r_h_um, double phi, std::uint64_t seed, double c_star_um) {
-  return "r_h_um = " + std::to_string(r_h_um) + ", phi = " + std::to_string(phi) +
-         ", seed = " + std::to_string(seed) + ", c* = " + std::to_string(c_star_um) + " um";
-}
-
-}  // namespace
 
 particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, particles::Overlap& overlap) {
-  const double r_h = p.num("r_h_um"), phi = p.num("phi");
-  const auto seed = static_cast<std::uint64_t>(p.integer("seed"));
-  const double c_star = inner_confinement(p).c_star_um;
-  const std::string file = p.str("seeding_file");
-  if (!file.empty() && std::filesystem::exists(file)) {
-    particles::Seeding s = read_seeding(file);
-    if (s.r_h_um != r_h || s.phi != phi || s.seed != seed || s.c_star_um != c_star)
-      throw BadInput("seeding_file " + file + " was seeded with " +
-                     provenance(s.r_h_um, s.phi, s.seed, s.c_star_um) + "; the case asks for " +
-                     provenance(r_h, phi, seed, c_star) + " (delete the file to reseed)");
-    overlap = particles::measure_overlap(s.box, s.x, r_h);
-    return s;
-  }
-  auto cs = confinement::seed_in_cell(mesh, phi, cell_seeding_params(p), seed);
-  if (cs.leaks > 0)
-    throw BadInput("the seeding left " + std::to_string(cs.leaks) + " DPs outside the cell (phi " +
-                   std::to_string(phi) + " is too dense for this mesh)");
-  overlap = particles::measure_overlap(cs.seeding.box, cs.seeding.x, r_h);
-  if (!file.empty()) write_seeding(file, cs.seeding);
-  return cs.seeding;
+  const double phi = p.num("phi");
+  particles::Seeding s = saved_or_seeded(p, inner_confinement(p).c_star_um, [&] {
+    auto cs = confinement::seed_in_cell(mesh, phi, cell_seeding_params(p),
+                                        static_cast<std::uint64_t>(p.integer("seed")));
+    if (cs.leaks > 0)
+      throw BadInput("the seeding left " + std::to_string(cs.leaks) +
+                     " DPs outside the cell (phi " + std::to_string(phi) +
+                     " is too dense for this mesh)");
+    return cs.seeding;
+  });
+  overlap = particles::measure_overlap(s.box, s.x, p.num("r_h_um"));
+  return s;
 }
 
 KeySpec c_star_parameter() {
@@ -70,10 +51,7 @@ std::vector<KeySpec> cytosol_parameters() {
   // (fluid_side_bound.hpp).
   auto specs = dp_parameters({.phi = 0.0, .r_h_um = 0.2, .gamma_dpd = 2.5});
   specs.push_back(c_star_parameter());
-  specs.push_back(
-      text("seeding_file", "",
-           "relaxed DP seeding read from here if it exists (it must hold the case's r_h_um, "
-           "phi, seed and c_star_r_h), else written; empty: seed every run"));
+  specs.push_back(seeding_file_parameter());
   return specs;
 }
 

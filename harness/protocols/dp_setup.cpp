@@ -1,6 +1,10 @@
 #include "harness/protocols/dp_setup.hpp"
 
+#include <cstdint>
+#include <filesystem>
 #include <numbers>
+
+#include "harness/io/seeding_io.hpp"
 
 namespace cytosol::harness {
 
@@ -37,6 +41,40 @@ particles::ParticleParams dp_particles(const Params& p) {
   const double gamma = p.num("gamma_dpd");
   const auto cons = gamma > 0 ? p.str("conservative") : p.str("conservative_without_dpd");
   return particles::paper_particles(p.num("r_h_um"), gamma, cons);
+}
+
+namespace {
+
+// What a seeding was made with, as the mismatch message lists it.
+std::string provenance(double r_h_um, double phi, std::uint64_t seed, double c_star_um) {
+  return "r_h_um = " + std::to_string(r_h_um) + ", phi = " + std::to_string(phi) +
+         ", seed = " + std::to_string(seed) + ", c* = " + std::to_string(c_star_um) + " um";
+}
+
+}  // namespace
+
+KeySpec seeding_file_parameter() {
+  return text("seeding_file", "",
+              "relaxed DP seeding read from here if it exists (it must hold the case's r_h_um, "
+              "phi, seed and c*), else written; empty: seed every run");
+}
+
+particles::Seeding saved_or_seeded(const Params& p, double c_star_um,
+                                   const std::function<particles::Seeding()>& seed) {
+  const double r_h = p.num("r_h_um"), phi = p.num("phi");
+  const auto seed_value = static_cast<std::uint64_t>(p.integer("seed"));
+  const std::string file = p.str("seeding_file");
+  if (!file.empty() && std::filesystem::exists(file)) {
+    particles::Seeding s = read_seeding(file);
+    if (s.r_h_um != r_h || s.phi != phi || s.seed != seed_value || s.c_star_um != c_star_um)
+      throw BadInput("seeding_file " + file + " was seeded with " +
+                     provenance(s.r_h_um, s.phi, s.seed, s.c_star_um) + "; the case asks for " +
+                     provenance(r_h, phi, seed_value, c_star_um) + " (delete the file to reseed)");
+    return s;
+  }
+  particles::Seeding s = seed();
+  if (!file.empty()) write_seeding(file, s);
+  return s;
 }
 
 double dp_coupling_gamma(const Params& p) {

@@ -241,8 +241,10 @@ ProtocolSpec drag_in_suspension_protocol() {
       {"leaks", "", "most DPs inside the sphere at any sample (outer confinement)"},
       {"n_particles", "", "DPs in the box"},
       {"phi_suspension", "", "DP volume over the box volume outside the sphere"},
-      {"relax_iterations", "", "iterations of the seeding's relaxation"},
-      {"relax_converged", "", "1 when the relaxation reached force balance"},
+      {"relax_iterations", "",
+       "iterations of the seeding's relaxation (0: read from seeding_file)"},
+      {"relax_converged", "",
+       "1 when the relaxation reached force balance (0 for a seeding read from seeding_file)"},
       {"coupling_gamma_fg_us", "nN s/m", "IB-DC friction per sphere node"},
       {"dp_coupling_gamma_fg_us", "nN s/m", "DP-fluid friction"},
   };

@@ -45,7 +45,8 @@ std::vector<KeySpec> suspension_parameters() {
                  number("outer_c_dpd_r_h", "r_h", 2.0,
                         "cutoff of that dissipation in units of r_h: the DP pairs' c_DPD = 2 r_h, "
                         "so a node grips the DPs a DP there would (0 takes the outer c*)",
-                        0.0, 100.0)});
+                        0.0, 100.0),
+                 seeding_file_parameter()});
 }
 
 DraggedSphere add_dragged_sphere(Scene& scene, const Params& p) {
@@ -105,9 +106,17 @@ SphereInSuspension add_suspension_around_sphere(Scene& scene, DraggedSphere& d, 
   outer.c_dpd_um = p.num("outer_c_dpd_r_h") * r_h;
   SphereInSuspension s;
   s.dp_set = scene.world.points.size();
-  scene.world.points.push_back(make_dp_set(
-      seed_around_sphere(scene.world.domain, scene.world.points[d.sphere.set], outer, p, s.relaxed),
-      p));
+  const particles::Seeding seeding = saved_or_seeded(p, outer.c_star_um, [&] {
+    return particles::Seeding{
+        .r_h_um = r_h,
+        .phi = p.num("phi"),
+        .box = scene.world.domain,
+        .seed = static_cast<std::uint64_t>(p.integer("seed")),
+        .c_star_um = outer.c_star_um,
+        .x = seed_around_sphere(scene.world.domain, scene.world.points[d.sphere.set], outer, p,
+                                s.relaxed)};
+  });
+  scene.world.points.push_back(make_dp_set(seeding.x, p));
   scene.add(std::make_unique<particles::ParticleEffect>(s.dp_set, dp_particles(p)));
   s.confinement = &scene.add(
       std::make_unique<confinement::ConfinementEffect>(s.dp_set, d.sphere.set, d.mesh, 1, outer));

@@ -40,8 +40,8 @@ DraggedSphere add_dragged_sphere(Scene& scene, const Params& p);
 // particles::relax as in a box of DPs (Table A3 soft sphere, mirror walls) plus the outer F*
 // (Table A4) of the sphere's nodes, held. Adds the particles effect (DP pairs and walls), the
 // outer confinement, and the DPs to the sphere's coupling.
-// dp_setup's keys (Table 4's defaults: phi 0.5, r_h 0.5 um, gamma_DPD 3) and
-// relax_max_iterations.
+// dp_setup's keys (Table 4's defaults: phi 0.5, r_h 0.5 um, gamma_DPD 3),
+// relax_max_iterations and seeding_file (the relaxed seeding kept, dp_setup.hpp).
 std::vector<KeySpec> suspension_parameters();
 struct SphereInSuspension {
   std::size_t dp_set = 0;

@@ -34,11 +34,13 @@ PointOutcome run(const Params& p, Progress& progress) {
   Scene scene;
   set_box(scene, fs);
 
-  // Seeding: random at phi, relaxed with the conservative forces (Section 4).
-  const auto relaxed = particles::run_replication(scene.world.domain, phi,
-                                                  particles::paper_relaxation(r_h),
-                                                  static_cast<std::uint64_t>(p.integer("seed")));
-  PointSet dps = make_dp_set(relaxed.seeding.x, p);
+  // Seeding: random at phi, relaxed with the conservative forces (Section 4); or seeding_file's.
+  const particles::Seeding seeding = saved_or_seeded(p, 0.0, [&] {
+    return particles::run_replication(scene.world.domain, phi, particles::paper_relaxation(r_h),
+                                      static_cast<std::uint64_t>(p.integer("seed")))
+        .seeding;
+  });
+  PointSet dps = make_dp_set(seeding.x, p);
   dps.fixed.assign(dps.size(), 0);
   const double wall_layer = p.num("wall_layer_rh") * r_h, half_forced = 0.5 * p.num("forced_layer_rh") * r_h;
   std::vector<std::size_t> forced;
@@ -131,17 +133,26 @@ ProtocolSpec parallel_plates_protocol() {
   s.doc = "Mirrored Couette filled with a DP suspension (Section 5.2.1, Figure 2b): force in x on "
           "the DPs of the middle layer, DPs fixed at the walls; viscosity from the force per area "
           "and the time-averaged shear rate of the bulk (also u_mid / h).";
-  s.parameters = concat(concat(fluid_parameters(), dp_parameters({.phi = 0.5, .r_h_um = 0.5, .gamma_dpd = 3.0})), {
-      positive("channel_height_um", "um", 21.0, "H, wall to wall; an odd number of grid cells", 1e4),
-      positive("width_um", "um", 10.0, "periodic extent in x and y", 1e4),
-      positive("layer_stress_Pa", "Pa", 0.5, "total force on the forced DPs per wall area", 1e3),
-      positive("wall_layer_rh", "r_h", 2.0, "DPs this close to a wall (in r_h) are held fixed", 100),
-      positive("forced_layer_rh", "r_h", 2.0, "thickness (in r_h) of the forced middle layer", 100),
-      text("group", "", "a label that selects points in checks and figures (e.g. the paper's table); no physics"),
-      integer("warmup_steps", 10000, "steps before averaging", 0, 1e9),
-      integer("average_steps", 20000, "steps averaged over", 10, 1e9),
-      integer("sample_every", 100, "steps between samples of the profile", 1, 1e9),
-  });
+  s.parameters = concat(
+      concat(fluid_parameters(), dp_parameters({.phi = 0.5, .r_h_um = 0.5, .gamma_dpd = 3.0})),
+      {
+          positive("channel_height_um", "um", 21.0, "H, wall to wall; an odd number of grid cells",
+                   1e4),
+          positive("width_um", "um", 10.0, "periodic extent in x and y", 1e4),
+          positive("layer_stress_Pa", "Pa", 0.5, "total force on the forced DPs per wall area",
+                   1e3),
+          positive("wall_layer_rh", "r_h", 2.0, "DPs this close to a wall (in r_h) are held fixed",
+                   100),
+          positive("forced_layer_rh", "r_h", 2.0, "thickness (in r_h) of the forced middle layer",
+                   100),
+          text("group", "",
+               "a label that selects points in checks and figures (e.g. the paper's table); no "
+               "physics"),
+          seeding_file_parameter(),
+          integer("warmup_steps", 10000, "steps before averaging", 0, 1e9),
+          integer("average_steps", 20000, "steps averaged over", 10, 1e9),
+          integer("sample_every", 100, "steps between samples of the profile", 1, 1e9),
+      });
   s.required_effects = {"fluid", "walls", "particles", "coupling", "external"};
   s.measures = {
       {"viscosity_mPas", "mPa s", "sigma / (2 slope), slope of the bulk profile between the wall and forced layers, time-averaged"},

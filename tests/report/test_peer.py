@@ -65,17 +65,20 @@ class PeerTest(unittest.TestCase):
 class PeerSeriesTest(unittest.TestCase):
     def test_both_codes_series_of_the_matching_point_are_drawn(self):
         refs = References(synthetic.REPO / "reference")
-        refs.peer_points = [{"case": "stokes_drag_box_sweep", "tag": "L50_rule", "match": AT,
+        # the same cytosol point rebuilt as another scene first: not the drag's series
+        refs.peer_points = [{"case": "stokes_drag_box_sweep", "scene": "suspension", "tag": "other", "match": AT,
+                             "series": {"t_us": [0.0, 1000.0], "v_mm_s": [0.0, 9.9]}},
+                            {"case": "stokes_drag_box_sweep", "scene": "stokes_drag", "tag": "L50_rule", "match": AT,
                              "series": {"t_us": [0.0, 1000.0], "v_mm_s": [0.0, 4.77]}},
-                            {"case": "stokes_drag_box_sweep", "tag": "L100", "match": {"box_um": 100.0},
-                             "series": {"t_us": [0.0, 1000.0], "v_mm_s": [0.0, 5.2]}}]
+                            {"case": "stokes_drag_box_sweep", "scene": "stokes_drag", "tag": "L100",
+                             "match": {"box_um": 100.0}, "series": {"t_us": [0.0, 1000.0], "v_mm_s": [0.0, 5.2]}}]
         data = synthetic.result("stokes_drag_box_sweep", "quick",
                                 [synthetic.point(AT, {}, {"t_us": [0.0, 1000.0], "v_mm_s": [0.0, 4.83]})], [],
                                 protocol="drag_sphere")
         fig = matplotlib.figure.Figure()
         self.assertIsNot(peer_series.against_espresso(Result(path=None, data=data), refs, fig), False)
         lines = fig.axes[0].get_lines()
-        self.assertEqual([l.get_ydata()[-1] for l in lines], [4.83, 4.77])  # cytosol, then ESPResSo; not L100
+        self.assertEqual([l.get_ydata()[-1] for l in lines], [4.83, 4.77])  # cytosol, then ESPResSo; not L100, not the other scene
 
     def test_nothing_to_draw_without_a_peer_point(self):
         refs = References(synthetic.REPO / "reference")

@@ -1,8 +1,9 @@
 """Scene 5, the parallel plates with DPs (Section 5.2.1, Figure 2b, Table A5) in ESPResSo 4.2.2: a
 point of a cytosol parallel_plates result rebuilt there: the mirrored Couette channel (walls
-normal to z at 0 and H, periodic x and y of width_um), the same count of DPs seeded uniformly
-and relaxed by ESPResSo's own steepest descent under Table A3's soft sphere and the DP-wall
-repulsion cytosol uses (the soft sphere of the DP's mirror image: a / 2^(n+1), n, cutoff r_h),
+normal to z at 0 and H, periodic x and y of width_um), the DPs of the point's seeding_file
+(cytosol's relaxed seeding) or, without one, the same count seeded uniformly and relaxed by
+ESPResSo's own steepest descent under Table A3's soft sphere and the DP-wall repulsion cytosol
+uses (the soft sphere of the DP's mirror image: a / 2^(n+1), n, cutoff r_h),
 then Table A3's hat (gamma_dpd > 0; else the soft sphere) with DPD of constant weight and
 cutoff 2 r_h, kT = 0; the DPs within wall_layer_rh r_h of a wall fixed, those within half of
 forced_layer_rh r_h of the middle carrying the layer stress along x, every DP coupled to the
@@ -16,60 +17,47 @@ import math
 
 import numpy as np
 
-import espressomd.shapes
 import scene
 
 DP, WALL = 0, 1
 KPA_PER_SIM_STRESS = 1e3  # 1 nN/um^2 = 1000 Pa
 
 
-def block_mean(x, blocks=10):
-    """Mean and its standard error from `blocks` block means (harness/measure/block_mean.hpp)."""
-    x = np.asarray(x)
-    n = len(x) // blocks
-    means = x[: n * blocks].reshape(blocks, n).mean(axis=1)
-    return float(x.mean()), float(means.std(ddof=1) / math.sqrt(blocks))
-
-
 def main(result_path, index, tag, out_path):
     result, point = scene.load_point(result_path, int(index))
     p = point["parameters"]
-    if p["conservative"] != "hat" or p["conservative_without_dpd"] != "soft_sphere":
-        raise scene.PointError("this script builds Table A3's hat (with DPD) or soft sphere (without)")
     if p["dp_coupling_rule"] != "fixed":
         raise scene.PointError("this script takes the fixed DP-fluid friction")
     H, W = p["channel_height_um"], p["width_um"]
-    r_h, phi, g_dpd = p["r_h_um"], p["phi"], p["gamma_dpd"]
+    r_h, phi = p["r_h_um"], p["phi"]
     sigma = p["layer_stress_Pa"] / KPA_PER_SIM_STRESS
     walls = (False, False, True)
     box = [W, W, H]
     system = scene.make_system(box, p["dt_us"], walls)
     system.cell_system.skin = 0.2 * r_h
-    lo, hi = 1.0, H + 1.0  # the walls in ESPResSo's frame
+    lo = 1.0  # the lower wall in ESPResSo's frame
 
-    # the seeding: cytosol's count, uniform, relaxed by ESPResSo's minimiser
-    n = int(round(phi * W * W * H / (4.0 / 3.0 * math.pi * r_h ** 3)))
-    rng = np.random.default_rng(int(p["seed"]))
-    x = rng.random((n, 3)) * np.array(box) + scene.shift(walls)
-    system.part.add(pos=x, type=[DP] * n, mass=[p["dp_mass_fg"]] * n)
-    a, n_ss = 0.00032, 1.5  # Table A3
-    system.non_bonded_inter[DP, DP].soft_sphere.set_params(a=a, n=n_ss, cutoff=2 * r_h, offset=0.0)
-    system.non_bonded_inter[DP, WALL].soft_sphere.set_params(a=a * 2 ** -(n_ss + 1), n=n_ss, cutoff=r_h,
-                                                            offset=0.0)
-    for normal, dist in (([0, 0, 1], lo), ([0, 0, -1], -hi)):
-        system.constraints.add(shape=espressomd.shapes.Wall(normal=normal, dist=dist), particle_type=WALL)
-    contact = a * n_ss * (2 * r_h) ** -(n_ss + 1)
-    system.integrator.set_steepest_descent(f_max=1e-3 * contact, gamma=0.1 * r_h / contact,
-                                           max_displacement=0.1 * r_h)
-    relax_steps = system.integrator.run(200000)
-    system.integrator.set_vv()
-    if g_dpd > 0:
-        system.non_bonded_inter[DP, DP].soft_sphere.set_params(a=0.0, n=n_ss, cutoff=0.0, offset=0.0)
-        system.non_bonded_inter[DP, DP].hat.set_params(F_max=0.6, cutoff=2 * r_h)  # Table A3
-        system.non_bonded_inter[DP, DP].dpd.set_params(
-            weight_function=0, gamma=g_dpd, r_cut=2 * r_h, trans_weight_function=0, trans_gamma=g_dpd,
-            trans_r_cut=2 * r_h)
-        system.thermostat.set_dpd(kT=0.0, seed=1)
+    # the seeding: cytosol's (the point's seeding_file), else cytosol's count, uniform, relaxed
+    # by ESPResSo's minimiser
+    scene.add_dp_walls(system, DP, WALL, box, walls, r_h)
+    relax_steps = 0
+    if p.get("seeding_file"):
+        x = scene.read_seeding(p, 0.0)
+        n = len(x)
+        system.part.add(pos=x + scene.shift(walls), type=[DP] * n, mass=[p["dp_mass_fg"]] * n)
+    else:
+        n = int(round(phi * W * W * H / (4.0 / 3.0 * math.pi * r_h ** 3)))
+        rng = np.random.default_rng(int(p["seed"]))
+        x = rng.random((n, 3)) * np.array(box) + scene.shift(walls)
+        system.part.add(pos=x, type=[DP] * n, mass=[p["dp_mass_fg"]] * n)
+        a, n_ss = scene.SOFT_SPHERE_A, scene.SOFT_SPHERE_N
+        system.non_bonded_inter[DP, DP].soft_sphere.set_params(a=a, n=n_ss, cutoff=2 * r_h, offset=0.0)
+        contact = a * n_ss * (2 * r_h) ** -(n_ss + 1)
+        system.integrator.set_steepest_descent(f_max=1e-3 * contact, gamma=0.1 * r_h / contact,
+                                               max_displacement=0.1 * r_h)
+        relax_steps = system.integrator.run(200000)
+        system.integrator.set_vv()
+    scene.set_dp_pairs(system, DP, p)
 
     # the layers: fixed at the walls, forced in the middle
     z = system.part.all().pos[:, 2] - lo
@@ -103,8 +91,8 @@ def main(result_path, index, tag, out_path):
         slopes.append(np.polyfit(z_fit, mirrored, 1)[0])
         u_mid.append(u[nz // 2])
         profile += u / samples
-    sl, sl_err = block_mean(slopes)
-    um, um_err = block_mean(u_mid)
+    sl, sl_err = scene.block_mean(slopes)
+    um, um_err = scene.block_mean(u_mid)
     h = 0.5 * H
     eta = sigma / (2 * sl)
     half = len(slopes) // 2

@@ -12,6 +12,7 @@ cytosol's scenes in ESPResSo's terms (simulation units: um, us, pg, as both code
   sets them), not cytosol's TRT: that difference is part of what the comparison measures.
 """
 import json
+import math
 import os
 import platform
 import subprocess
@@ -95,6 +96,75 @@ def add_fluid(system, params, box_um, walls, gamma, force_density=(0.0, 0.0, 0.0
     return lbf
 
 
+def read_seeding(params, c_star_um):
+    """The positions of the point's seeding_file, cytosol's relaxed seeding
+    (harness/io/seeding_io.hpp), after checking that it was made with the point's phi, r_h and
+    seed and this c* (the membrane repulsion it was relaxed against; 0: none)."""
+    path = params.get("seeding_file", "")
+    if not path or not os.path.exists(path):
+        raise PointError("this point needs its seeding_file (the seeding cytosol ran)")
+    with open(path) as f:
+        header = f.readline().split()
+    if header[:3] != ["#", "cytosol-seeding", "v2"]:
+        raise PointError(f"{path}: not a cytosol-seeding v2 file")
+    keys = dict(kv.split("=", 1) for kv in header[3:])
+    if (float(keys["phi"]), float(keys["r_h_um"]), int(keys["seed"]), float(keys["c_star_um"])) != \
+            (params["phi"], params["r_h_um"], int(params["seed"]), c_star_um):
+        raise PointError(f"{path}: seeded with {keys}, not this point's")
+    x = np.loadtxt(path, ndmin=2)
+    if len(x) != int(keys["n"]):
+        raise PointError(f"{path}: {len(x)} positions, the header says n={keys['n']}")
+    return x
+
+
+# Table A3's DP-DP pair: the soft sphere (a, n) and the hat's F_max, both of cutoff 2 r_h
+SOFT_SPHERE_A, SOFT_SPHERE_N, HAT_F_MAX = 0.00032, 1.5, 0.6
+
+
+def set_dp_pairs(system, dp_type, params):
+    """Table A3's DP-DP pair between particles of dp_type as cytosol's dp_particles builds it:
+    the hat with DPD of constant weight (cutoff 2 r_h, gamma_par = gamma_perp = gamma_dpd,
+    kT 0) when gamma_dpd > 0, else the soft sphere; the conservative keys must name those."""
+    r_h, g_dpd = params["r_h_um"], params["gamma_dpd"]
+    if params["conservative"] != "hat" or params["conservative_without_dpd"] != "soft_sphere":
+        raise PointError("the DP-DP pair is Table A3's hat (with DPD) or soft sphere (without)")
+    pair = system.non_bonded_inter[dp_type, dp_type]
+    if g_dpd > 0:
+        pair.soft_sphere.set_params(a=0.0, n=SOFT_SPHERE_N, cutoff=0.0, offset=0.0)
+        pair.hat.set_params(F_max=HAT_F_MAX, cutoff=2 * r_h)
+        pair.dpd.set_params(weight_function=0, gamma=g_dpd, r_cut=2 * r_h, trans_weight_function=0,
+                            trans_gamma=g_dpd, trans_r_cut=2 * r_h)
+        system.thermostat.set_dpd(kT=0.0, seed=1)
+    else:
+        pair.soft_sphere.set_params(a=SOFT_SPHERE_A, n=SOFT_SPHERE_N, cutoff=2 * r_h, offset=0.0)
+
+
+def add_dp_walls(system, dp_type, wall_type, box_um, walls, r_h):
+    """The DPs' repulsion from the walls of the walled axes as cytosol's (particles/walls.hpp):
+    Table A3's soft sphere with the DP's mirror image, a / 2^(n+1), n, cutoff r_h from the wall."""
+    for axis, w in enumerate(walls):
+        if not w:
+            continue
+        normal = np.zeros(3)
+        normal[axis] = 1.0
+        for n, dist in ((normal, 1.0), (-normal, -(box_um[axis] + 1.0))):
+            system.constraints.add(shape=espressomd.shapes.Wall(normal=list(n), dist=dist),
+                                   particle_type=wall_type)
+    system.non_bonded_inter[dp_type, wall_type].soft_sphere.set_params(
+        a=SOFT_SPHERE_A * 2 ** -(SOFT_SPHERE_N + 1), n=SOFT_SPHERE_N, cutoff=r_h, offset=0.0)
+
+
+def one_friction(point):
+    """The IB-DC friction of every particle: the nodes' as cytosol coupled them, which the DPs'
+    must equal where the point has DPs (4.2's LB thermostat has one gamma)."""
+    m, p = point["measured"], point["parameters"]
+    gamma = m["coupling_gamma_fg_us"]
+    if p.get("phi", 0.0) > 0 and abs(m["dp_coupling_gamma_fg_us"] - gamma) > 1e-12 * gamma:
+        raise PointError(f"the nodes couple at {gamma}, the DPs at {m['dp_coupling_gamma_fg_us']} "
+                         "nN s/m: ESPResSo 4.2 has one friction")
+    return gamma
+
+
 # a stretched edge and its wings: edges of 0.4-0.7 um, up to 3x (cytosol's strain_limit)
 CELL_BOND_REACH_UM = 3.0
 
@@ -127,6 +197,14 @@ def positions(system, ids):
 
 def velocities(system, ids):
     return np.array(system.part.by_ids(ids).v)
+
+
+def block_mean(x, blocks=10):
+    """Mean and its standard error from `blocks` block means (harness/measure/block_mean.hpp)."""
+    x = np.asarray(x)
+    n = len(x) // blocks
+    means = x[: n * blocks].reshape(blocks, n).mean(axis=1)
+    return float(x.mean()), float(means.std(ddof=1) / math.sqrt(blocks))
 
 
 class Steady:

@@ -13,21 +13,20 @@ import numpy as np
 import scene
 
 
-def main(result_path, index, tag, mesh_prefix, out_path):
-    result, point = scene.load_point(result_path, int(index))
-    p = point["parameters"]
-    m = point["measured"]
+def add_sphere(system, p, gamma, mesh_prefix, walls):
+    """The fluid with its walls, the sphere at the box's centre and its load; its node ids."""
     L = p["box_um"]
-    walls = (True, True, True)
-    system = scene.make_system([L] * 3, p["dt_us"], walls, scene.CELL_BOND_REACH_UM)
-    gamma = m["coupling_gamma_fg_us"]  # what cytosol used: the rule's value for this mesh, or fixed
     scene.add_fluid(system, p, [L] * 3, walls, gamma)
     centre = 0.5 * np.array([L] * 3) + scene.shift(walls)
-    cell = scene.add_cell(system, p, mesh_prefix, centre)
-    ids = scene.node_ids(cell)
+    ids = scene.node_ids(scene.add_cell(system, p, mesh_prefix, centre))
     per_node = p["force_nN"] / len(ids)
     system.part.by_ids(ids).ext_force = [[per_node, 0.0, 0.0]] * len(ids)
-    clock = scene.Clock()
+    return ids
+
+
+def terminal(system, p, ids):
+    """Run to cytosol's steady criterion on the nodes' mean x-velocity, probed every
+    check_every steps: the steady run's record and the probes (t_us, v_mm_s)."""
     t_us, v_mm_s = [], []
 
     def probe():
@@ -36,8 +35,22 @@ def main(result_path, index, tag, mesh_prefix, out_path):
         v_mm_s.append(v * 1e3)
         return v
 
-    x0 = scene.positions(system, ids).mean(axis=0)
     steady = scene.Steady(p).run(system, probe)
+    return steady, {"t_us": t_us, "v_mm_s": v_mm_s}
+
+
+def main(result_path, index, tag, mesh_prefix, out_path):
+    result, point = scene.load_point(result_path, int(index))
+    p = point["parameters"]
+    m = point["measured"]
+    L = p["box_um"]
+    walls = (True, True, True)
+    system = scene.make_system([L] * 3, p["dt_us"], walls, scene.CELL_BOND_REACH_UM)
+    gamma = m["coupling_gamma_fg_us"]  # what cytosol used: the rule's value for this mesh, or fixed
+    ids = add_sphere(system, p, gamma, mesh_prefix, walls)
+    clock = scene.Clock()
+    x0 = scene.positions(system, ids).mean(axis=0)
+    steady, series = terminal(system, p, ids)
     v = scene.velocities(system, ids)[:, 0].mean()
     v_inf = p["force_nN"] / (6 * math.pi * p["viscosity_mPas"] * p["sphere_radius_um"])
     R = p["sphere_radius_um"]
@@ -54,7 +67,7 @@ def main(result_path, index, tag, mesh_prefix, out_path):
         "nodes": len(ids),
     }
     scene.write_point(out_path, system, "stokes_drag", result["case"], tag, p, measured,
-                      {"t_us": t_us, "v_mm_s": v_mm_s}, steady["steps"], clock.wall_s(), __file__)
+                      series, steady["steps"], clock.wall_s(), __file__)
     print(f"stokes_drag {tag}: v_term {v * 1e3:.4f} mm/s ({steady['steps']} steps, "
           f"{clock.wall_s():.0f} s)")
 

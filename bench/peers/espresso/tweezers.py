@@ -1,10 +1,16 @@
-"""Scenes 3 and 4, the optical tweezers on the RBC without DPs (Section 6, Table A6, Figure 6) in
-ESPResSo 4.2.2: a point of a cytosol optical_tweezers result rebuilt there (the same periodic
-box, the same 1002-node cell from cytosol's mesh files at its centre, Table A2's RBC moduli,
-node mass, IB-DC friction, the force shared by the same share of nodes nearest each end of x,
-time step), stretched to the same steady criterion on d_a, then, where the point has a
-release, freed and followed as cytosol follows it: Eq. (7) every release_sample_every steps,
-fitted as harness/measure/relaxation_fit.cpp fits it.
+"""Scenes 3, 4 and 7, the optical tweezers on the RBC (Section 6, Table A6, Figure 6) in ESPResSo
+4.2.2: a point of a cytosol optical_tweezers result rebuilt there (the same periodic box, the
+same 1002-node cell from cytosol's mesh files at its centre, Table A2's RBC moduli, node mass,
+IB-DC friction, the force shared by the same share of nodes nearest each end of x, time step),
+stretched to the same steady criterion on d_a, then, where the point has a release, freed and
+followed as cytosol follows it: Eq. (7) every release_sample_every steps, fitted as
+harness/measure/relaxation_fit.cpp fits it.
+
+A DP-filled cell (phi > 0, scene 7) takes its DPs from the point's seeding_file, the relaxed
+seeding cytosol ran, placed as place_in_cell places it; Table A3's DP-DP pair
+(scene.set_dp_pairs) and Table A4's F*_soft between a DP and each membrane node (ESPResSo's
+soft sphere a*, n*, cutoff c*); one friction for nodes and DPs (4.2 has one), so the point
+must couple both alike.
 
 usage: pypresso tweezers.py RESULT INDEX TAG MESH_PREFIX OUT
 """
@@ -12,7 +18,9 @@ import math
 
 import numpy as np
 
+import cell_contents
 import scene
+from cell_contents import NODE
 
 
 def diameters(x):
@@ -61,15 +69,17 @@ def fit_relaxation(t, r, window):
 def main(result_path, index, tag, mesh_prefix, out_path):
     result, point = scene.load_point(result_path, int(index))
     p = point["parameters"]
-    if p.get("phi", 0.0) > 0:
-        raise scene.PointError("this script builds the cell without DPs (phi 0)")
     box = [p["box_x_um"], p["box_y_um"], p["box_z_um"]]
     walls = (False, False, False)
     system = scene.make_system(box, p["dt_us"], walls, scene.CELL_BOND_REACH_UM)
-    gamma = point["measured"]["coupling_gamma_fg_us"]
+    gamma = scene.one_friction(point)
     scene.add_fluid(system, p, box, walls, gamma)
-    cell = scene.add_cell(system, p, mesh_prefix, 0.5 * np.array(box))
+    cell = scene.add_cell(system, p, mesh_prefix, 0.5 * np.array(box), NODE)
     ids = np.array(scene.node_ids(cell))
+    dps = cell_contents.add_cytosol(system, p, mesh_prefix, 0.5 * np.array(box)) if p.get("phi", 0.0) > 0 else None
+    if dps is not None:
+        seed_pairs = cell_contents.dp_pairs(scene.positions(system, dps), p["r_h_um"])
+        triangles = np.loadtxt(mesh_prefix + "triangles.dat", dtype=int)
     x = scene.positions(system, ids)
     F = p["force_nN"]
     loaded = []
@@ -94,6 +104,11 @@ def main(result_path, index, tag, mesh_prefix, out_path):
                 "stretch_halfway_rel": steady["halfway_rel"],
                 "stretch_ms": 1e-3 * p["dt_us"] * steady["steps"],
                 "coupling_gamma_fg_us": gamma, "loaded_nodes_per_end": loaded[0]}
+    if dps is not None:
+        x_dp = scene.positions(system, dps)
+        measured.update({"n_dps": len(dps), "seed_pairs": seed_pairs,
+                         "pairs_stretched": cell_contents.dp_pairs(x_dp, p["r_h_um"]),
+                         "leaks_stretched": cell_contents.outside(x_dp, scene.positions(system, ids), triangles)})
     series = {"t_us": t_us, "d_a_um": d_a, "d_t_um": d_t}
     steps = steady["steps"]
     if p["release_us"] > 0:
