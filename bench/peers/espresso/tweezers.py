@@ -28,6 +28,13 @@ def diameters(x):
     return float(x[:, 0].max() - x[:, 0].min()), float(x[:, 1].max() - x[:, 1].min())
 
 
+def area_volume(x, triangles):
+    """The closed mesh's area and enclosed volume (divergence theorem, whatever the winding)."""
+    a, b, c = (x[triangles[:, k]] for k in range(3))
+    cross = np.cross(b - a, c - a)
+    return 0.5 * np.linalg.norm(cross, axis=1).sum(), abs(np.einsum("ij,ij->i", a, cross).sum()) / 6.0
+
+
 def end_nodes(x, fraction, sign):
     """The share `fraction` of nodes with the largest (sign +1) or smallest (-1) x."""
     n = max(1, int(math.floor(fraction * len(x) + 0.5)))
@@ -77,9 +84,10 @@ def main(result_path, index, tag, mesh_prefix, out_path):
     cell = scene.add_cell(system, p, mesh_prefix, 0.5 * np.array(box), NODE)
     ids = np.array(scene.node_ids(cell))
     dps = cell_contents.add_cytosol(system, p, mesh_prefix, 0.5 * np.array(box)) if p.get("phi", 0.0) > 0 else None
+    triangles = np.loadtxt(mesh_prefix + "triangles.dat", dtype=int)
+    rest = area_volume(scene.positions(system, ids), triangles)
     if dps is not None:
         seed_pairs = cell_contents.dp_pairs(scene.positions(system, dps), p["r_h_um"])
-        triangles = np.loadtxt(mesh_prefix + "triangles.dat", dtype=int)
     x = scene.positions(system, ids)
     F = p["force_nN"]
     loaded = []
@@ -104,6 +112,8 @@ def main(result_path, index, tag, mesh_prefix, out_path):
                 "stretch_halfway_rel": steady["halfway_rel"],
                 "stretch_ms": 1e-3 * p["dt_us"] * steady["steps"],
                 "coupling_gamma_fg_us": gamma, "loaded_nodes_per_end": loaded[0]}
+    stretched = area_volume(scene.positions(system, ids), triangles)
+    measured.update({"area_rel": stretched[0] / rest[0], "volume_rel": stretched[1] / rest[1]})
     if dps is not None:
         x_dp = scene.positions(system, dps)
         measured.update({"n_dps": len(dps), "seed_pairs": seed_pairs,
