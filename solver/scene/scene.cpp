@@ -1,11 +1,12 @@
 #include "solver/scene/scene.hpp"
 
-#include "solver/scene/warnings.hpp"
-
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
+
+#include "solver/scene/warnings.hpp"
 
 namespace cytosol {
 namespace {
@@ -64,15 +65,26 @@ void Scene::integrate_drift() {
   }
 }
 
+void Scene::observe_with(SceneObserver* o) {
+  observer_ = o;
+  observed_step_ = o ? o->next_step(*this) : SceneObserver::kNever;
+}
+
 void Scene::step() {
+  // Each effect's share of the forces is kept only for a step the observer looks at.
+  std::optional<ForceShares> shares;
+  if (world.step + 1 >= observed_step_)
+    shares.emplace();  // >=: a loaded checkpoint may jump past it
   auto t0 = Clock::now();
   integrate_half_kick();
   integrate_drift();
   cost_s_["integrate"] += seconds_since(t0);
   for (auto& e : effects_) {
+    if (shares) shares->before(world);
     t0 = Clock::now();
     e->add_forces(world);
     cost_s_[std::string(e->name())] += seconds_since(t0);
+    if (shares) shares->after(std::string(e->name()), world);
   }
   t0 = Clock::now();
   integrate_half_kick();
@@ -83,6 +95,11 @@ void Scene::step() {
     cost_s_[std::string(e->name())] += seconds_since(t0);
   }
   ++world.step;
+  if (shares) {
+    shares->step = world.step;
+    observer_->observe(*this, std::move(*shares));
+    observed_step_ = observer_->next_step(*this);
+  }
 }
 
 // The likely cause an explicit integrator can name: the time step against the effect's
@@ -140,7 +157,13 @@ void Scene::check_health() const {
 void Scene::run(std::int64_t n) {
   for (std::int64_t i = 0; i < n; ++i) {
     step();
-    if (watch_every > 0 && world.step % watch_every == 0) check_health();
+    if (watch_every <= 0 || world.step % watch_every != 0) continue;
+    try {
+      check_health();
+    } catch (const Unstable& e) {
+      if (!observer_) throw;
+      throw Unstable(e.what() + observer_->unstable(*this));
+    }
   }
 }
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "solver/scene/effect.hpp"
+#include "solver/scene/scene_observer.hpp"
 #include "solver/scene/world.hpp"
 
 namespace cytosol {
@@ -48,7 +49,8 @@ class Scene {
     std::string effect;
   };
   TimeStepBound dt_bound() const;
-  // Advances n steps; checks health every `watch_every` steps and throws Unstable.
+  // Advances n steps; checks health every `watch_every` steps and throws Unstable (after
+  // the observer, if any, took its last picture and named it in the message).
   void run(std::int64_t n);
   void step();
   // The watchdog: non-finite or runaway state in any effect or point set.
@@ -61,6 +63,16 @@ class Scene {
   void load_state(std::istream& in);
 
   std::vector<std::string> effect_names() const;
+  // The effects of type E, in the order added: what an observer reads.
+  template <class E>
+  std::vector<const E*> effects_of() const {
+    std::vector<const E*> out;
+    for (const auto& e : effects_)
+      if (const auto* typed = dynamic_cast<const E*>(e.get())) out.push_back(typed);
+    return out;
+  }
+  // Calls `o` after the steps it names (null: none); it must outlive the scene's run.
+  void observe_with(SceneObserver* o);
   // Wall time spent in each effect (plus "integrate"), seconds.
   const std::map<std::string, double>& cost_by_effect_s() const { return cost_s_; }
   std::int64_t watch_every = 100;
@@ -71,6 +83,8 @@ class Scene {
   void integrate_drift();
   std::vector<std::unique_ptr<Effect>> effects_;
   std::map<std::string, double> cost_s_;
+  SceneObserver* observer_ = nullptr;
+  std::int64_t observed_step_ = SceneObserver::kNever;  // the observer's next step, cached
 };
 
 }  // namespace cytosol
