@@ -6,6 +6,8 @@
 #include <fstream>
 #include <set>
 
+#include "harness/snapshot/snapshot_series.hpp"
+
 namespace cytosol::harness {
 namespace {
 
@@ -73,6 +75,11 @@ const std::vector<TopKey>& tier_keys() {
       {"parameters", "object", "parameter values for this tier, over the case's", false},
       {"sweep", "object", "replaces the case's sweep lists for the keys it names", false},
       {"points", "list", "replaces the case's points", false},
+      {"snapshots", "object",
+       "the tier's points write VTK snapshots beside the result (README, \"Snapshots\"): "
+       "{\"every_us\": T (0: the protocol's moments alone), \"fluid\": box, none or slab_x|y|z}; "
+       "`cytosol run --snapshot-every-us` replaces it",
+       false},
   };
   return keys;
 }
@@ -262,6 +269,11 @@ Case parse_case(const json& doc, const std::string& path, const References& refs
     if (spec.contains("sweep")) check_sweep(spec["sweep"], *c.protocol, path, "tiers." + t + ".sweep");
     if (spec.contains("points"))
       check_points(spec["points"], *c.protocol, path, "tiers." + t + ".points");
+    if (spec.contains("snapshots")) {
+      snapshot_request(spec["snapshots"], path + ": tiers." + t + ".snapshots");
+      if (!c.protocol->snapshots)
+        fail(path, "tiers." + t + ".snapshots", "protocol " + proto + " writes no snapshots");
+    }
   }
   if (!tiers.contains("quick")) fail(path, "tiers.quick", "missing: every case runs in ctest");
   c.tiers = tiers;

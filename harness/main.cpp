@@ -24,6 +24,7 @@ int usage() {
                "[--label NAME]\n"
                "              [--only key=value]... [--skip-if-unknown] [--quiet] [--resume]\n"
                "              [--checkpoint-every-s S] [--checkpoint-every-steps N]\n"
+               "              [--snapshot-every-us T] [--snapshot-fluid box|none|slab_z|...]\n"
                "  cytosol compare RESULTS_DIR [--cases DIR]\n"
                "  cytosol mesh sphere|rbc [--nodes N] [--radius R_um] --out FILE\n"
                "  cytosol schema        (the case format's key tables, for docs/cases.md)\n";
@@ -84,7 +85,7 @@ json parse_value(const std::string& text) {
   }
 }
 
-// A number > 0 for a checkpoint interval option; 0 turns that criterion off.
+// A number >= 0 for an interval option (checkpoints, snapshots); 0 turns that criterion off.
 double interval_option(const std::string& option, const std::string& text) {
   double v = -1;
   try {
@@ -126,6 +127,12 @@ int run(const std::vector<std::string>& args) {
       const double n = interval_option(a, next());
       if (n != std::floor(n) || n > 1e15) throw CaseError(a + ": expected a whole number of steps, got " + args[i]);
       o.checkpoint_every.steps = static_cast<std::int64_t>(n);
+    } else if (a == "--snapshot-every-us") {
+      o.snapshots.on = true;
+      o.snapshots.every_us = interval_option(a, next());
+    } else if (a == "--snapshot-fluid") {
+      o.snapshots.on = true;
+      o.snapshots.fluid = cytosol::harness::fluid_view(next(), a);
     } else if (a == "--set" || a == "--only") {
       const std::string kv = next();
       const auto eq = kv.find('=');

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "harness/checkpoint.hpp"
+#include "harness/snapshot/snapshot_series.hpp"
 
 namespace cytosol::harness {
 namespace {
@@ -13,6 +14,11 @@ constexpr double kEvery_s = 5.0;
 PointCheckpoint& Progress::checkpoint() {
   static PointCheckpoint off;
   return checkpoint_ ? *checkpoint_ : off;
+}
+
+SnapshotSeries& Progress::snapshots() {
+  static SnapshotSeries off{"", {}};
+  return snapshots_ ? *snapshots_ : off;
 }
 
 void Progress::begin(std::int64_t total_steps) {

@@ -8,6 +8,7 @@
 namespace cytosol::harness {
 
 class PointCheckpoint;
+class SnapshotSeries;
 
 class Progress {
  public:
@@ -23,11 +24,15 @@ class Progress {
   // The runner's in-point checkpoint (harness/checkpoint.hpp); an inert one when unset.
   void set_checkpoint(PointCheckpoint* c) { checkpoint_ = c; }
   PointCheckpoint& checkpoint();
+  // The runner's snapshots of the point (harness/snapshot); an inert series when unset.
+  void set_snapshots(SnapshotSeries* s) { snapshots_ = s; }
+  SnapshotSeries& snapshots();
 
  private:
   std::string label_;
   bool enabled_;
   PointCheckpoint* checkpoint_ = nullptr;
+  SnapshotSeries* snapshots_ = nullptr;
   std::int64_t total_ = 0;
   std::int64_t first_step_ = -1;  // the stage's first update; -1 before it
   Clock::time_point start_{}, last_{};

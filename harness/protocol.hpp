@@ -59,6 +59,9 @@ struct ProtocolSpec {
   // Optional: what the finished points say together (a fit across a sweep), stored as the
   // result's `summary`. Given the result's `points` entries (parameters, measured, ...).
   std::function<json(const json& points)> summarize;
+  // Whether run() watches its scene with Progress::snapshots(), so that a run may ask for
+  // snapshots (--snapshot-every-us, a tier's "snapshots").
+  bool snapshots = false;
 };
 
 const std::vector<ProtocolSpec>& protocols();

@@ -72,6 +72,21 @@ json finished_points(const std::string& file, const CheckpointIdentity& id, cons
   return done;
 }
 
+// The command line's request, else the tier's; refused for a protocol that writes none.
+SnapshotRequest snapshots_of(const Case& c, const RunOptions& o) {
+  const json& tier = c.tiers[o.tier];
+  const SnapshotRequest r =
+      o.snapshots.on ? o.snapshots
+      : tier.contains("snapshots")
+          ? snapshot_request(tier["snapshots"], c.path + ": tiers." + o.tier + ".snapshots")
+          : SnapshotRequest{};
+  if (r.on && !c.protocol->snapshots)
+    throw CaseError(
+        (o.snapshots.on ? std::string("--snapshot-every-us") : "tiers." + o.tier + ".snapshots") +
+        ": protocol " + c.protocol->name + " writes no snapshots");
+  return r;
+}
+
 int exit_code(Status s) { return s == Status::pass ? 0 : s == Status::error ? 3 : 1; }
 
 // The points --only asks for, or all of them.
@@ -107,6 +122,7 @@ std::string commit_id() {
 int run_case(const std::string& case_path, const std::string& reference_dir, const RunOptions& o) {
   Case c;
   std::vector<json> points;
+  SnapshotRequest snapshots;
   std::optional<References> loaded;
   try {
     loaded.emplace(reference_dir);
@@ -121,6 +137,7 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
       }
     }
     points = only_matching(resolve_points(c, o.tier, o.overrides), c, o);
+    snapshots = snapshots_of(c, o);
   } catch (const CaseError& e) {
     std::cerr << "cytosol: " << e.what() << "\n";
     return 2;
@@ -173,6 +190,8 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
     const auto t0 = std::chrono::steady_clock::now();
     PointOutcome out;
     std::optional<PointCheckpoint> checkpoint;
+    SnapshotSeries series(base + ".p" + std::to_string(i), snapshots);
+    progress.set_snapshots(&series);
     try {
       checkpoint.emplace(base + ".point" + std::to_string(i) + ".ckpt",
                          CheckpointIdentity{c.name, fnv1a_hex(points[i].dump()), result["commit"].get<std::string>()},
@@ -205,6 +224,8 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
                     {"series", out.series},
                     {"effects", out.effects},
                     {"cost", cost_json(wall, out.steps, out.fluid_node_updates, out.by_effect_s)}});
+    if (const std::string pvd = series.collection(); !pvd.empty())
+      done.back()["snapshots"] = {{"collection", pvd}, {"moments", series.moments()}};
     account(done.back());
     write_atomically(run_checkpoint, [&](std::ostream& s) {
       s << json{{"header", checkpoint_header("run", run_id)}, {"points", done}}.dump() << "\n";

@@ -4,6 +4,7 @@
 
 #include "harness/checkpoint.hpp"
 #include "harness/schema.hpp"
+#include "harness/snapshot/snapshot_series.hpp"
 
 namespace cytosol::harness {
 
@@ -23,6 +24,8 @@ struct RunOptions {
   bool resume = false;
   // In-point checkpoints, for the protocols that save them; every 10 minutes by default.
   CheckpointInterval checkpoint_every{.wall_s = 600, .steps = 0};
+  // --snapshot-every-us, --snapshot-fluid: in place of the tier's "snapshots", when on.
+  SnapshotRequest snapshots;
 };
 
 // Exit status: 0 all checks pass, 1 a check failed, 2 bad input, 3 unstable.

@@ -42,3 +42,9 @@ add_test(NAME report.model_change_cli COMMAND /usr/bin/python3 -m unittest test_
 set_tests_properties(report.model_change_cli PROPERTIES ENVIRONMENT CYTOSOL=$<TARGET_FILE:cytosol>)
 set_tests_properties(report.unit report.browser report.model_change_cli PROPERTIES LABELS report TIMEOUT 300)
 set_tests_properties(report.browser PROPERTIES SKIP_REGULAR_EXPRESSION "skipped=")
+
+# Snapshots (issue 34, label `snapshots`): the program's VTK files read back with VTK's readers.
+add_test(NAME snapshots.vtk COMMAND /usr/bin/python3 -m unittest test_snapshots
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/snapshots)
+set_tests_properties(snapshots.vtk PROPERTIES ENVIRONMENT CYTOSOL=$<TARGET_FILE:cytosol>
+                     LABELS snapshots TIMEOUT 600 RUN_SERIAL TRUE)

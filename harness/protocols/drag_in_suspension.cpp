@@ -15,6 +15,7 @@
 #include "harness/measure/suspension_near_sphere.hpp"
 #include "harness/protocols/drag_setup.hpp"
 #include "harness/protocols/registry.hpp"
+#include "harness/snapshot/snapshot_series.hpp"
 #include "solver/mesh/measures.hpp"
 
 namespace cytosol::harness {
@@ -52,6 +53,9 @@ PointOutcome run(const Params& p, Progress& progress) {
   DraggedSphere d = add_dragged_sphere(scene, p);
   const SphereInSuspension dps = add_suspension_around_sphere(scene, d, p);
   scene.check_time_step();
+  SnapshotSeries& snapshots = progress.snapshots();
+  snapshots.watch(scene, d.fluid_setup.units);
+  snapshots.moment(scene, "seeded");
 
   const PointSet& nodes = scene.world.points[d.sphere.set];
   const std::int64_t warmup = p.integer("warmup_steps"), average = p.integer("average_steps"),
@@ -105,6 +109,7 @@ PointOutcome run(const Params& p, Progress& progress) {
                  {"lag", lag},
                  {"density", density}});
   }
+  snapshots.moment(scene, "end");  // the window's last sample: the sphere at terminal velocity
   // The boundary correction at this R / L: the empty box at the same grid, L and R, read with
   // the same velocity (the nodes', or the fluid's at the nodes) as the suspension.
   const double v_inf = empty.at("v_inf_um_us").get<double>();
@@ -247,6 +252,7 @@ ProtocolSpec drag_in_suspension_protocol() {
       {"dp_coupling_gamma_fg_us", "nN s/m", "DP-fluid friction"},
   };
   s.run = run;
+  s.snapshots = true;
   return s;
 }
 

@@ -12,6 +12,7 @@
 #include "harness/measure/steady_state.hpp"
 #include "harness/protocols/registry.hpp"
 #include "harness/protocols/tweezers_setup.hpp"
+#include "harness/snapshot/snapshot_series.hpp"
 #include "solver/confinement/accessible_volume.hpp"
 #include "solver/confinement/edge_rule.hpp"
 #include "solver/core/ball.hpp"
@@ -56,6 +57,9 @@ PointOutcome run(const Params& p, Progress& progress) {
   const PointSet& nodes = scene.world.points[tw.cell.set];
   const auto loaded_per_end = tw.loads->groups()[0].points.size();  // the release clears them
   scene.check_time_step();
+  SnapshotSeries& snapshots = progress.snapshots();
+  snapshots.watch(scene, tw.fluid_setup.units);
+  snapshots.moment(scene, "rest");
 
   std::vector<double> t_us, d_a, d_t;
   auto probe = [&] {
@@ -79,6 +83,7 @@ PointOutcome run(const Params& p, Progress& progress) {
                                  p.integer("max_steps")};
     const auto ss =
         run_to_steady(scene, probe, steady, progress, SteadyCheckpoint("stretch", series, load_series));
+    snapshots.moment(scene, "stretched");
     const Diameters d = diameters(nodes);
     // DPs pressing on the membrane show as a volume above the rest volume (the volume
     // modulus balances their pressure) at nearly the rest area.
@@ -122,6 +127,9 @@ PointOutcome run(const Params& p, Progress& progress) {
       const Diameters d = diameters(nodes);
       t_s.push_back((scene.world.time_us() - t0) * 1e-6);
       ratio.push_back(release_ratio(d.axial / d.transversal, lambda_max));
+      // Eq. (7) at 1/e: the state t_c describes.
+      if (ratio.back() < std::exp(-1.0) && ratio[ratio.size() - 2] >= std::exp(-1.0))
+        snapshots.moment(scene, "released_1e");
       progress.update((i + 1) * every);
       cp.boundary(scene, "release",
                   {{"stretch", stretch}, {"i", i + 1}, {"t0_us", t0}, {"t_s", t_s}, {"ratio", ratio}});
@@ -234,6 +242,7 @@ ProtocolSpec optical_tweezers_protocol() {
       {"ratio_end", "", "Eq. (7) at the end of the release"},
   };
   s.run = run;
+  s.snapshots = true;
   return s;
 }
 

@@ -50,6 +50,7 @@ class ParticleEffect final : public Effect {
   std::string health(const World& world) const override;
 
   const ParticleParams& params() const { return params_; }
+  std::size_t set_index() const { return set_; }
   const PairStats& last_pairs() const { return stats_; }
   std::size_t list_builds() const { return list_ ? list_->builds() : 0; }
 

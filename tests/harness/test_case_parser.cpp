@@ -204,3 +204,20 @@ TEST(CaseParser, RefusesANumberTooLargeForADoubleAsInvalidJson) {
     EXPECT_NE(msg.find("not valid JSON"), std::string::npos) << msg;
   }
 }
+
+TEST(CaseParser, RefusesSnapshotsAProtocolDoesNotWrite) {
+  json doc = valid();  // mirrored_couette watches no scene
+  doc["tiers"]["quick"]["snapshots"] = {{"every_us", 100}};
+  expect_refused(doc, {"tiers.quick.snapshots", "protocol mirrored_couette writes no snapshots"});
+}
+
+TEST(CaseParser, RefusesABadSnapshotRequestNamingTheKey) {
+  json doc = valid();
+  doc["tiers"]["quick"]["snapshots"] = {{"every_us", -1}};
+  expect_refused(doc, {"tiers.quick.snapshots.every_us", "expected a number >= 0"});
+  doc["tiers"]["quick"]["snapshots"] = {{"fluid", "slab_w"}};
+  expect_refused(doc,
+                 {"tiers.quick.snapshots.fluid", "expected box, none, slab_x, slab_y or slab_z"});
+  doc["tiers"]["quick"]["snapshots"] = {{"every", 1}};
+  expect_refused(doc, {"tiers.quick.snapshots.every", "unknown key (expected every_us, fluid)"});
+}
