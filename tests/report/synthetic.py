@@ -11,6 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
+import synthetic_snapshots
+
 REPO = Path(__file__).resolve().parents[2]
 PAPER = json.loads((REPO / "reference" / "paper.json").read_text())["entries"]
 
@@ -70,6 +72,15 @@ def result(case, tier, points, checks, label=None, title="", source="", protocol
 
 
 # One generator per case: each returns a result dict.
+
+# The synthetic cell's semi-axes (um) at each moment: a flat ellipsoid, stretched along x.
+TWEEZERS_SHAPES = {"rest": (3.9, 3.9, 1.2), "stretched": (7.0, 2.3, 1.1), "released_1e": (4.8, 3.4, 1.2)}
+
+
+def with_snapshots(p, name, moments, shapes):
+    """Marks point p as having written snapshots; synthetic_snapshots.write writes them beside the result."""
+    p["snapshots"] = {"collection": f"{name}.pvd", "moments": moments}
+    p["shapes"] = {m: shapes[m] for m in moments}
 
 
 def empty_channel_viscosity(tier="full"):
@@ -196,6 +207,9 @@ def drag_in_suspension(tier="full"):
                             effects=("fluid", "walls", "membrane", "particles", "coupling", "external"), wall_s=100.0))
         checks.append(check("viscosity_mPas", eta, ref(name), rel=0.1, at={"phi": phi}, unit="mPa s",
                             reference_name=name))
+    with_snapshots(points[-1], f"drag_in_suspension.{tier}.p2", {"seeded": 0.0, "end": 250.0},
+                   {"seeded": (3, 3, 3), "end": (3, 3, 3)})
+    points[-1]["parameters"]["box_um"] = 20
     return result("drag_in_suspension", tier, points, checks, source="Table 4")
 
 
@@ -208,6 +222,8 @@ def rbc_stretching(tier="full"):
         converged = 1.0 if f < 0.15 else 0.0  # the largest forces stopped at max_steps, still moving
         points.append(point({"force_nN": f, "phi": 0.5}, {"d_a_um": d_a, "d_t_um": d_t, "stretch_converged": converged},
                             effects=("fluid", "membrane", "particles", "coupling", "external"), wall_s=20.0))
+    points[-1]["parameters"]["r_h_um"] = 0.2
+    with_snapshots(points[-1], f"rbc_stretching.{tier}.p10", {"rest": 0.0, "stretched": 4000.0}, TWEEZERS_SHAPES)
     checks.append(check("d_a_um", points[-1]["measured"]["d_a_um"], bounds=[14.2, 14.25], at={"force_nN": 0.192},
                         unit="um", reference_name="text.stretch.F0.192.d_a_um",
                         xfail="the synthetic cell is a little soft"))
@@ -223,6 +239,8 @@ def rbc_release(tier="full"):
                             effects=("fluid", "membrane", "particles", "coupling"), wall_s=200.0))
         name = f"text.tc_s.phi{phi:g}"
         checks.append(check("t_c_s", t_c, ref(name), rel=0.2, at={"phi": phi}, unit="s", reference_name=name))
+    with_snapshots(points[0], f"rbc_release.{tier}.p0", {"rest": 0.0, "stretched": 4000.0, "released_1e": 6000.0},
+                   TWEEZERS_SHAPES)
     return result("rbc_release", tier, points, checks, source="Section 6.2, Figure 6")
 
 
@@ -275,6 +293,7 @@ def write(directory, results):
     directory.mkdir(parents=True, exist_ok=True)
     for r in results:
         (directory / file_name(r)).write_text(json.dumps(r, indent=1))
+        synthetic_snapshots.write(directory, r)
     return directory
 
 

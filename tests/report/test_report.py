@@ -104,11 +104,25 @@ class FigureTest(unittest.TestCase):
         for p in r["points"]:
             p["series"] = {}
             p["measured"] = {}
+            p.pop("snapshots", None)  # the pictures have nothing to draw: left out, not skipped
         with tempfile.TemporaryDirectory() as tmp:
             [res] = load_results(synthetic.write(Path(tmp) / "r", [r]))
             drawn = figures.draw_case(res, References(synthetic.REPO / "reference" / "paper.json"), tmp)
         self.assertEqual([d.png for d in drawn], [None])
         self.assertIn("no point has the series", drawn[0].note)
+
+    def test_the_scene_pictures_draw_from_the_snapshots_beside_the_result(self):
+        refs = References(synthetic.REPO / "reference" / "paper.json")
+        for make, pictures in ((synthetic.rbc_release, {"cell_views"}), (synthetic.rbc_stretching, {"cell_views", "dp_cut"}),
+                               (synthetic.drag_in_suspension, {"flow_cut"})):
+            with tempfile.TemporaryDirectory() as tmp:
+                [res] = load_results(synthetic.write(Path(tmp) / "r", [make()]))
+                drawn = {d.png.split(".")[-2] for d in figures.draw_case(res, refs, tmp) if d.png}
+                self.assertLessEqual(pictures, drawn, res.case)
+                for pvd in (Path(tmp) / "r").glob("*.pvd"):
+                    pvd.unlink()
+                notes = [d.note for d in figures.draw_case(res, refs, tmp) if not d.png]
+                self.assertTrue(any("is not beside the result" in n for n in notes), notes)
 
     def test_an_unregistered_case_has_no_figures(self):
         r = synthetic.rbc_release()
