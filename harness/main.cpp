@@ -85,8 +85,9 @@ json parse_value(const std::string& text) {
   }
 }
 
-// A number >= 0 for an interval option (checkpoints, snapshots); 0 turns that criterion off.
-double interval_option(const std::string& option, const std::string& text) {
+// A number >= 0 for an interval option (checkpoints, snapshots); `zero` says what 0 means.
+double interval_option(const std::string& option, const std::string& text,
+                       const std::string& zero = "off") {
   double v = -1;
   try {
     std::size_t used = 0;
@@ -95,7 +96,7 @@ double interval_option(const std::string& option, const std::string& text) {
   } catch (const std::exception&) {
   }
   if (!(v >= 0) || !std::isfinite(v))
-    throw CaseError(option + ": expected a number >= 0 (0: off), got '" + text + "'");
+    throw CaseError(option + ": expected a number >= 0 (0: " + zero + "), got '" + text + "'");
   return v;
 }
 
@@ -129,7 +130,7 @@ int run(const std::vector<std::string>& args) {
       o.checkpoint_every.steps = static_cast<std::int64_t>(n);
     } else if (a == "--snapshot-every-us") {
       o.snapshots.on = true;
-      o.snapshots.every_us = interval_option(a, next());
+      o.snapshots.every_us = interval_option(a, next(), "the protocol's moments alone");
     } else if (a == "--snapshot-fluid") {
       o.snapshots.on = true;
       o.snapshots.fluid = cytosol::harness::fluid_view(next(), a);
