@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -21,6 +22,7 @@
 #include "harness/case_file.hpp"
 #include "harness/protocols/tweezers_setup.hpp"
 #include "harness/reference.hpp"
+#include "harness/snapshot/snapshot_series.hpp"
 
 namespace {
 
@@ -38,10 +40,14 @@ Params release_point(double phi) {
                            ", dt_us 0.05");
 }
 
-void BM_RbcStep(benchmark::State& state, double phi) {
+void BM_RbcStep(benchmark::State& state, double phi, bool watched) {
   const Params p = release_point(phi);
+  // As the protocol runs a point that asks for no snapshots: watched for the last picture only.
+  SnapshotSeries series((std::filesystem::temp_directory_path() / "bench_rbc.unasked").string(),
+                        {});
   const double step_s = bench::time_scene_steps(state, [&](Scene& scene) -> const Fluid& {
     const TweezersScene t = add_tweezers_scene(scene, p);
+    if (watched) series.watch(scene, t.fluid_setup.units);
     state.counters["DPs"] = t.dps ? double(scene.world.points[t.dps->set].size()) : 0.0;
     return *t.fluid;
   });
@@ -56,8 +62,15 @@ void BM_RbcStep(benchmark::State& state, double phi) {
 }
 
 // phi 0: the cell without DPs (Figure 6's phi = 0); phi 0.5: Table 7's first suspension,
-// 1392 DPs as seeded by the protocol.
-BENCHMARK_CAPTURE(BM_RbcStep, phi0, 0.0)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_RbcStep, phi0_5, 0.5)->Unit(benchmark::kMillisecond)->UseRealTime();
+// 1392 DPs as seeded by the protocol. _watched: with the snapshot series of a point that asks
+// for none attached (issue 34: it must cost nothing).
+BENCHMARK_CAPTURE(BM_RbcStep, phi0, 0.0, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_RbcStep, phi0_watched, 0.0, true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_RbcStep, phi0_5, 0.5, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_RbcStep, phi0_5_watched, 0.5, true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
