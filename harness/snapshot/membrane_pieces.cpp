@@ -32,7 +32,7 @@ vtk::PolyData membrane_surface(const World& world, const MembraneEffect& membran
     d.connectivity.insert(d.connectivity.end(), t.begin(), t.end());
   d.point_data.push_back(vtk::vectors("velocity_um_us", of_cell(points.v, first, n)));
   d.point_data.push_back(vtk::vectors("force_nN", of_cell(points.f, first, n)));
-  if (shares && shares->step == world.step)
+  if (shares)
     for (const auto& share : shares->shares) {
       const auto f = of_cell(share.by_set[set], first, n);
       if (std::any_of(f.begin(), f.end(), [](const Vec3& v) { return !v.isZero(0); }))

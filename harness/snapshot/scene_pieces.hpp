@@ -14,8 +14,8 @@
 namespace cytosol::harness {
 
 // Cell `cell` of `membrane` as triangles. Point data: velocity_um_us, force_nN (the total of
-// the step) and force_<effect>_nN, each effect's share where `shares` holds the step and the
-// effect acts on the cell; cell data: area_ratio, A / A0 of each triangle.
+// the step) and force_<effect>_nN, each effect's share of this step from `shares` (null: the
+// total alone) where the effect acts on the cell; cell data: area_ratio, A / A0 of each triangle.
 vtk::PolyData membrane_surface(const World& world, const MembraneEffect& membrane, int cell,
                                const ForceShares* shares);
 // The same cell's edges as lines, cell data stretch_ratio L / L0 (what the watchdog's
