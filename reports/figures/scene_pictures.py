@@ -51,12 +51,13 @@ def front_edges(surface, edges):
 
 
 CELL_VIEWS = (
-    "The cell as the quick tier's snapshots hold it, at rest, at the end of the stretch and in the "
-    "release when Eq. (7) has fallen to 1/e (the state t_c describes); the edges facing the viewer "
-    "are coloured by their stretch ratio L/L0 (red: stretched, blue: compressed, grey: at rest "
-    "length). Look at the stretched cell: the edges along the load (x) are stretched and those "
-    "across it compressed, so the membrane shears more than it dilates; in the release the colours "
-    "fade back towards grey while the cell is still elongated.")
+    "The cell as the quick tier's snapshots hold it at the largest force: at rest, at the end of the stretch "
+    "and, where the point is released, when Eq. (7) has fallen to 1/e (the state t_c describes); the edges "
+    "facing the viewer are coloured by their stretch ratio L/L0 (red: stretched, blue: compressed, grey: "
+    "at rest length). Look at the stretched cell: the edges along the load (x) are stretched and those "
+    "across it compressed, so the membrane shears more than it dilates; a filled cell (phi > 0) stretches "
+    "less, its DPs holding it out; in the release the colours fade back towards grey while the cell is "
+    "still elongated.")
 
 
 @figure(*TWEEZERS, size=(9.6, 6.4), caption=CELL_VIEWS)
