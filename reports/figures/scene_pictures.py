@@ -43,7 +43,7 @@ ELEV, AZIM = 35, -70  # the view of every cell picture, degrees
 def front_edges(surface, edges):
     """The edges of the triangles that face the viewer: what a still picture can show without the back."""
     x, t = surface.points, surface.cells
-    n = np.cross(x[t[:, 1]] - x[t[:, 0]], x[t[:, 2]] - x[t[:, 0]])
+    n = face_normals(x, t)
     e, a = np.radians(ELEV), np.radians(AZIM)
     facing = t[n @ np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)]) > 0]
     seen = {tuple(sorted(p)) for tri in facing.tolist() for p in ((tri[0], tri[1]), (tri[1], tri[2]), (tri[2], tri[0]))}
@@ -95,9 +95,14 @@ def cell_views(result, refs, fig):
                  label="stretch ratio L/L0 of each edge")
 
 
+def face_normals(x, triangles):
+    """Each triangle's normal by its winding (outward on the written cells), of length twice its area."""
+    return np.cross(x[triangles[:, 1]] - x[triangles[:, 0]], x[triangles[:, 2]] - x[triangles[:, 0]])
+
+
 def shading(x, triangles):
     """Lambert shading of each triangle by its outward normal, so that the shape reads in a still picture."""
-    n = np.cross(x[triangles[:, 1]] - x[triangles[:, 0]], x[triangles[:, 2]] - x[triangles[:, 0]])
+    n = face_normals(x, triangles)
     n /= np.linalg.norm(n, axis=1)[:, None]
     light = np.array([-0.4, -0.6, 1.0]) / np.linalg.norm([-0.4, -0.6, 1.0])
     return 0.55 + 0.45 * np.clip(n @ light, 0, 1)
