@@ -6,14 +6,13 @@
 #include <fstream>
 #include <set>
 
+#include "harness/effects.hpp"
 #include "harness/snapshot/snapshot_series.hpp"
 
 namespace cytosol::harness {
 namespace {
 
 const std::vector<std::string> kTiers = {"quick", "full"};
-const std::vector<std::string> kEffects = {"fluid",     "walls",    "membrane",   "particles",
-                                           "coupling",  "confinement", "external"};
 
 [[noreturn]] void fail(const std::string& path, const std::string& key, const std::string& what) {
   throw CaseError(path + ": " + key + ": " + what);
@@ -174,8 +173,10 @@ const std::vector<TopKey>& case_keys() {
       {"title", "string", "one line saying what it measures", true},
       {"source", "string", "the table, figure or section of the paper it reproduces", true},
       {"protocol", "string", "the computational experiment (see the protocol list below)", true},
-      {"effects", "list of strings", "the effects the scene builds: fluid, walls, membrane, "
-                                     "particles, coupling, confinement, external", true},
+      {"effects", "list of strings",
+       "the effects the scene builds (see the effect list below); an optional one is built only "
+       "where named",
+       true},
       {"parameters", "object", "protocol parameters (see the protocol's table)", false},
       {"sweep", "object", "parameter -> list of values; the run covers their cartesian product",
        false},
@@ -231,10 +232,15 @@ Case parse_case(const json& doc, const std::string& path, const References& refs
   const json& eff = doc["effects"];
   if (!eff.is_array()) fail(path, "effects", "expected a list of effect names");
   for (const auto& e : eff) {
-    if (!e.is_string() ||
-        std::find(kEffects.begin(), kEffects.end(), e.get<std::string>()) == kEffects.end())
-      fail(path, "effects", "unknown effect " + e.dump());
+    if (!e.is_string()) fail(path, "effects", "expected an effect's name, got " + e.dump());
     const auto name = e.get<std::string>();
+    if (const std::string renamed = renamed_effect(name); !renamed.empty())
+      fail(path, "effects", renamed);
+    if (!find_effect(name)) {
+      std::string known;
+      for (const auto& r : effects()) known += (known.empty() ? "" : ", ") + r.name;
+      fail(path, "effects", "unknown effect " + e.dump() + " (expected one of " + known + ")");
+    }
     const auto& req = c.protocol->required_effects;
     const auto& opt = c.protocol->optional_effects;
     if (std::find(req.begin(), req.end(), name) == req.end() &&

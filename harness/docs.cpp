@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "harness/case_file.hpp"
+#include "harness/effects.hpp"
 #include "harness/protocol.hpp"
 
 namespace cytosol::harness {
@@ -21,6 +22,8 @@ std::string case_format_markdown() {
   key_table(s, case_keys());
   s << "\n### Check keys\n\n";
   key_table(s, check_keys());
+  s << "\n### Effects\n\n| effect | what it is |\n|---|---|\n";
+  for (const auto& e : effects()) s << "| `" << e.name << "` | " << e.doc << " |\n";
   for (const auto& p : protocols()) {
     s << "\n### Protocol `" << p.name << "`\n\n" << p.doc << "\n\nEffects: required ";
     for (const auto& e : p.required_effects) s << "`" << e << "` ";
@@ -31,8 +34,10 @@ std::string case_format_markdown() {
       s << "| `" << k.key << "` | " << k.expected() << " | "
         << (k.default_value.is_null() ? "required" : k.default_value.dump()) << " | " << k.doc
         << " |\n";
-    s << "\n| measure | unit | meaning |\n|---|---|---|\n";
-    for (const auto& m : p.measures) s << "| `" << m.name << "` | " << m.unit << " | " << m.doc << " |\n";
+    s << "\n| measure | unit | measured | meaning |\n|---|---|---|---|\n";
+    for (const auto& m : p.measures)
+      s << "| `" << m.name << "` | " << m.unit << " | " << (m.when.empty() ? "every point" : m.when)
+        << " | " << m.doc << " |\n";
   }
   return s.str();
 }

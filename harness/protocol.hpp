@@ -4,11 +4,13 @@
 // it runs one parameter point and returns the measurements. One registration
 // line per protocol in protocols/registry.cpp.
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "harness/point_cost.hpp"
 #include "harness/progress.hpp"
 #include "harness/schema.hpp"
 
@@ -32,20 +34,22 @@ class Params {
   std::vector<std::string> effects_;
 };
 
+// A measure is declared once, here, and written by run() under its name: the runner refuses
+// a point that writes an undeclared measure or leaves out one declared for every point.
 struct MeasureSpec {
+  MeasureSpec(std::string name, std::string unit, std::string doc, std::string when = {})
+      : name(std::move(name)), unit(std::move(unit)), doc(std::move(doc)), when(std::move(when)) {}
   std::string name;
-  std::string unit;
+  std::string unit;  // carried into the result's `units`
   std::string doc;
+  std::string when;  // "": every point measures it; else the points that do ("with DPs")
 };
 
 // What one point of a run produced.
 struct PointOutcome {
   json measured = json::object();  // measure name -> value (and "<name>_stderr" where noisy)
   json series = json::object();    // name -> array, for figures
-  std::vector<std::string> effects;  // the effects that were built and ran
-  std::int64_t steps = 0;
-  double fluid_node_updates = 0;  // for MLUPS
-  std::map<std::string, double> by_effect_s;
+  PointCost cost;                  // every scene the point ran: cost.add(scene)
 };
 
 struct ProtocolSpec {
@@ -64,8 +68,12 @@ struct ProtocolSpec {
   bool snapshots = false;
 };
 
-const std::vector<ProtocolSpec>& protocols();
+// The registered protocols (protocols/registry.cpp), in registration order.
+const std::deque<ProtocolSpec>& protocols();
 const ProtocolSpec* find_protocol(const std::string& name);
+// Adds a protocol (a test's); throws std::logic_error for a name already taken or an effect
+// that is not registered (harness/effects.hpp).
+void register_protocol(ProtocolSpec spec);
 
 // Thrown by a protocol when a parameter combination is impossible (exit 2).
 struct BadInput : std::runtime_error {

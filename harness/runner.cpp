@@ -1,5 +1,6 @@
 #include "harness/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -87,6 +88,39 @@ SnapshotRequest snapshots_of(const Case& c, const RunOptions& o) {
   return r;
 }
 
+// The point against what its case and protocol declare: it built only effects the case names,
+// wrote only declared measures (and their "_stderr") and every measure declared for every point.
+void check_outcome(const Case& c, const PointOutcome& out) {
+  for (const auto& e : out.cost.effects)
+    if (std::find(c.effects.begin(), c.effects.end(), e) == c.effects.end())
+      throw std::logic_error("protocol " + c.protocol->name + " built the effect " + e +
+                             ", which the case does not name");
+  const auto& declared = c.protocol->measures;
+  auto find = [&](const std::string& name) {
+    return std::find_if(declared.begin(), declared.end(),
+                        [&](const MeasureSpec& m) { return m.name == name; });
+  };
+  const std::string stderr_suffix = "_stderr";
+  for (const auto& [name, value] : out.measured.items()) {
+    const bool is_stderr = name.ends_with(stderr_suffix);
+    if (find(is_stderr ? name.substr(0, name.size() - stderr_suffix.size()) : name) ==
+        declared.end())
+      throw std::logic_error("protocol " + c.protocol->name + " measured the undeclared " + name);
+  }
+  for (const auto& m : declared)
+    if (m.when.empty() && !out.measured.contains(m.name))
+      throw std::logic_error("protocol " + c.protocol->name + " declares " + m.name +
+                             " for every point but did not measure it");
+}
+
+// Each parameter's and measure's unit ("" where it has none), as the protocol declares it.
+json units_of(const ProtocolSpec& p) {
+  json u = {{"parameters", json::object()}, {"measures", json::object()}};
+  for (const auto& k : p.parameters) u["parameters"][k.key] = k.unit;
+  for (const auto& m : p.measures) u["measures"][m.name] = m.unit;
+  return u;
+}
+
 int exit_code(Status s) { return s == Status::pass ? 0 : s == Status::error ? 3 : 1; }
 
 // The points --only asks for, or all of them.
@@ -143,10 +177,16 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
     return 2;
   }
   const References& refs = *loaded;
-  json result = {{"case", c.name},         {"title", c.title},       {"source", c.source},
-                 {"tier", o.tier},         {"protocol", c.protocol->name},
-                 {"commit", commit_id()},  {"date", utc_now()},      {"assumed", c.assumed},
-                 {"overrides", o.overrides}};
+  json result = {{"case", c.name},
+                 {"title", c.title},
+                 {"source", c.source},
+                 {"tier", o.tier},
+                 {"protocol", c.protocol->name},
+                 {"commit", commit_id()},
+                 {"date", utc_now()},
+                 {"assumed", c.assumed},
+                 {"overrides", o.overrides},
+                 {"units", units_of(*c.protocol)}};
   if (!o.label.empty()) result["label"] = o.label;
   if (!o.only.empty()) result["only"] = o.only;
   const std::string base = result_base(o.out_dir, c.name, o.tier, o.label);
@@ -198,6 +238,7 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
                          o.checkpoint_every, o.resume);
       progress.set_checkpoint(&*checkpoint);
       out = c.protocol->run(Params(points[i], c.effects), progress);
+      check_outcome(c, out);
     } catch (const CheckpointError& e) {
       std::cerr << "cytosol: " << e.what() << "\n";
       return 2;
@@ -222,8 +263,9 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
     done.push_back({{"parameters", points[i]},
                     {"measured", out.measured},
                     {"series", out.series},
-                    {"effects", out.effects},
-                    {"cost", cost_json(wall, out.steps, out.fluid_node_updates, out.by_effect_s)}});
+                    {"effects", out.cost.effects},
+                    {"cost", cost_json(wall, out.cost.steps, out.cost.fluid_node_updates,
+                                       out.cost.by_effect_s)}});
     if (const std::string pvd = series.collection(); !pvd.empty())
       done.back()["snapshots"] = {{"collection", pvd}, {"moments", series.moments()}};
     account(done.back());

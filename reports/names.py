@@ -1,10 +1,12 @@
-"""Names and numbers as a reader sees them: units from key suffixes, axis labels, number formats.
+"""Names and numbers as a reader sees them: units, axis labels, number formats.
 
-Case files and results carry the unit in the key (viscosity_mPas, z_um, dt_us); this is the one place
-that turns such a key into a label with its unit.
+A result declares the unit of each parameter and measure (its `units`, from the protocol's spec); for a
+key it does not declare (a series, an older result) the unit is read from the key's suffix (viscosity_mPas,
+z_um, dt_us). This is the one place that turns a key into a label with its unit.
 """
 
 import math
+import re
 
 # Suffix -> unit, first match wins (so shear_rate_s is a rate, not a time). The second field is
 # the part of the key the unit replaces.
@@ -38,9 +40,21 @@ def stem(name):
     return _split(name)[0]
 
 
-def unit_of(name):
-    """The unit a key's suffix names, '' when it names none."""
-    return _split(name)[1]
+def declared_unit(name, units):
+    """The unit a result's `units` ({"parameters": {...}, "measures": {...}}) declares for a key (a measure's
+    "_stderr" has the measure's), None when it does not declare the key."""
+    units = units or {}
+    base = name[: -len("_stderr")] if name.endswith("_stderr") else name
+    for group in ("measures", "parameters"):
+        if base in units.get(group, {}):
+            return re.sub(r"\bu([ms])\b", r"µ\1", units[group][base])
+    return None
+
+
+def unit_of(name, units=None):
+    """The unit of a key: as the result's `units` declare it, else as its suffix names it ('' for none)."""
+    declared = declared_unit(name, units)
+    return _split(name)[1] if declared is None else declared
 
 
 def bare(name):
@@ -53,9 +67,9 @@ def bare(name):
     return key if len(key.split("_")[0]) == 1 else key.replace("_", " ")
 
 
-def axis_label(name, unit=None):
-    """'viscosity_mPas' -> 'viscosity (mPa s)'; unit overrides the suffix."""
-    unit = unit_of(name) if unit is None else unit
+def axis_label(name, unit=None, units=None):
+    """'viscosity_mPas' -> 'viscosity (mPa s)'; unit overrides the result's `units` and the suffix."""
+    unit = unit_of(name, units) if unit is None else unit
     return f"{bare(name)} ({unit})" if unit else bare(name)
 
 
@@ -100,9 +114,11 @@ def seconds(s):
     return f"{int(s // 3600)} h {int(s % 3600 // 60)} min"
 
 
-def settings(parameters, keys=None, pretty=False):
-    """'dt_us = 0.05, collision = trt' for the given keys (all when None); pretty: 'dt = 0.05 µs, ...'."""
+def settings(parameters, keys=None, pretty=False, units=None):
+    """'dt_us = 0.05, collision = trt' for the given keys (all when None); pretty: 'dt = 0.05 µs, ...', with
+    the units a result's `units` declare."""
     keys = parameters.keys() if keys is None else keys
     if pretty:
-        return ", ".join(f"{bare(k)} = {number(parameters[k])} {unit_of(k)}".strip() for k in keys if k in parameters)
+        return ", ".join(f"{bare(k)} = {number(parameters[k])} {unit_of(k, units)}".strip()
+                         for k in keys if k in parameters)
     return ", ".join(f"{k} = {number(parameters[k])}" for k in keys if k in parameters)

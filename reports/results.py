@@ -54,6 +54,11 @@ class Result:
         return self.data.get("checks", [])
 
     @property
+    def units(self):
+        """The unit of each parameter and measure, as the protocol declares it (names.unit_of reads it)."""
+        return self.data.get("units") or {}
+
+    @property
     def cost(self):
         return self.data.get("cost") or {}
 

@@ -14,6 +14,34 @@ double relative_change(double now, double then) {
 
 }  // namespace
 
+std::vector<KeySpec> steady_parameters(const SteadyDefaults& d) {
+  std::vector<KeySpec> keys = {
+      integer("check_every", d.check_every, "steps between probes of " + d.probe, 1, 1e7),
+      positive("steady_tol", "", d.steady_tol,
+               "relative change of " + d.probe + " per probe that counts as steady", 1.0)};
+  if (d.steady_halfway_tol)
+    keys.push_back(number("steady_halfway_tol", "", *d.steady_halfway_tol,
+                          "relative change of " + d.probe +
+                              " since half the run that counts as steady too (a creep slower "
+                              "than the probes: a jammed cytosol); 0: the per-probe test alone",
+                          0.0, 1.0));
+  if (d.min_steps)
+    keys.push_back(integer("min_steps", *d.min_steps,
+                           "steps before the steady test may stop the run", 0, 1e9));
+  keys.push_back(
+      integer("max_steps", d.max_steps, "the run stops here if not yet steady", 1, 1e10));
+  return keys;
+}
+
+SteadyCriterion steady_criterion(const Params& p) {
+  const json& v = p.values();
+  return {.every = p.integer("check_every"),
+          .rel_tol = p.num("steady_tol"),
+          .halfway_tol = v.contains("steady_halfway_tol") ? p.num("steady_halfway_tol") : 0.0,
+          .min_steps = v.contains("min_steps") ? v.at("min_steps").get<std::int64_t>() : 0,
+          .max_steps = v.at("max_steps").get<std::int64_t>()};
+}
+
 SteadyState run_to_steady(Scene& scene, const std::function<double()>& probe,
                           const SteadyCriterion& c, Progress& progress,
                           const SteadyCheckpoint& checkpoint) {

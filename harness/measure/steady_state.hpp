@@ -2,9 +2,12 @@
 // Runs a scene until a probe stops changing: the steady state of a viscometer.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "harness/progress.hpp"
+#include "harness/protocol.hpp"
 #include "harness/schema.hpp"
 #include "solver/scene/scene.hpp"
 
@@ -28,6 +31,22 @@ struct SteadyCriterion {
   double halfway_tol;
   std::int64_t min_steps, max_steps;
 };
+
+// The steady-state keys, defined once for every protocol that runs to a steady state:
+// check_every, steady_tol, steady_halfway_tol, min_steps, max_steps, with the protocol's
+// defaults. A key whose default is nullopt is left out: without steady_halfway_tol there is no
+// halfway test, without min_steps the test may stop the run from the first probe on.
+struct SteadyDefaults {
+  std::string probe;  // what is probed, for the docs: "the sphere's velocity"
+  std::int64_t check_every;
+  double steady_tol;
+  std::optional<double> steady_halfway_tol;
+  std::optional<std::int64_t> min_steps;
+  std::int64_t max_steps;
+};
+std::vector<KeySpec> steady_parameters(const SteadyDefaults& defaults);
+// The criterion of a point with those keys.
+SteadyCriterion steady_criterion(const Params& p);
 
 // Opt-in in-point checkpointing of the loop (progress.checkpoint(), harness/checkpoint.hpp)
 // under the stage name `stage`; a probe that records a series must hand it over as

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "harness/checkpoint.hpp"
 #include "harness/protocols/cell_setup.hpp"
 #include "harness/protocols/fluid_setup.hpp"
 #include "harness/protocols/registry.hpp"
+#include "harness/sampled_loop.hpp"
 #include "solver/coupling/friction_coupling.hpp"
 #include "solver/membrane/membrane_params.hpp"
 #include "solver/mesh/measures.hpp"
@@ -51,7 +51,6 @@ PointOutcome run(const Params& p, Progress& progress) {
   const Mesh mesh = sphere_mesh(p);
   const Cell cell = add_cell(scene, p, mesh, Vec3::Constant(0.5 * L));
   scene.add(std::make_unique<FrictionCoupling>(fluid, fs.units)).couple(cell.set, cell.gamma);
-  scene.check_time_step();
   PointSet& nodes = scene.world.points[cell.set];
   for (auto& v : nodes.v) v = Vec3(p.num("launch_velocity_mm_s") * 1e-3, 0, 0);
 
@@ -69,26 +68,13 @@ PointOutcome run(const Params& p, Progress& progress) {
     series["volume_rel"].push_back((t.volume_um3 - cell.volume_um3) / cell.volume_um3);
   };
   const std::int64_t every = p.integer("sample_every");
-  const std::int64_t samples = std::max<std::int64_t>(1, p.integer("steps") / every);
-  std::int64_t i = 0;
-  PointCheckpoint& cp = progress.checkpoint();
-  if (const json loop = cp.resume(scene, "drift"); !loop.is_null())
-    i = loop.at("samples").get<std::int64_t>(), series = loop.at("series");
-  else
-    sample();
-  progress.begin(samples * every);
-  for (; i < samples; ++i) {
-    scene.run(every);
-    sample();
-    progress.update((i + 1) * every);
-    cp.boundary(scene, "drift", {{"samples", i + 1}, {"series", series}});
-  }
+  SampledLoop loop(scene, progress, "drift", series);
+  if (!loop.resumed()) sample();
+  loop.run(std::max<std::int64_t>(1, p.integer("steps") / every), every,
+           [&](std::int64_t) { sample(); });
 
   PointOutcome out;
-  out.effects = scene.effect_names();
-  out.steps = samples * every;
-  out.fluid_node_updates = double(fluid.nodes()) * out.steps;
-  out.by_effect_s = scene.cost_by_effect_s();
+  out.cost.add(scene);
   for (const char* q : {"mass", "momentum", "area", "volume"}) {
     const json& s = series[std::string(q) + "_rel"];
     out.measured[std::string(q) + "_drift_rel"] = max_abs(s);
@@ -108,13 +94,17 @@ ProtocolSpec conservation_drift_protocol() {
   s.doc = "Long-run drift (issue 8): a membrane sphere launched through a periodic fluid at rest; "
           "largest drift of total mass and momentum (fluid and nodes) from the start, and of the "
           "cell's area and volume from the mesh at rest.";
-  s.parameters = concat(concat(concat(fluid_parameters(), sphere_parameters()),
-                               membrane_parameters(paper_sphere_params(), "sphere")), {
-      positive("box_um", "um", 10.0, "periodic cube side", 1e3),
-      number("launch_velocity_mm_s", "mm/s", 10.0, "initial velocity of every node along x", -1e4, 1e4),
-      integer("steps", 1000000, "steps to run", 1, 1e10),
-      integer("sample_every", 1000, "steps between samples of the totals", 1, 1e9),
-  });
+  s.parameters =
+      concat({fluid_parameters(),
+              sphere_parameters(),
+              membrane_parameters(paper_sphere_params(), "sphere"),
+              {
+                  positive("box_um", "um", 10.0, "periodic cube side", 1e3),
+                  number("launch_velocity_mm_s", "mm/s", 10.0,
+                         "initial velocity of every node along x", -1e4, 1e4),
+                  integer("steps", 1000000, "steps to run", 1, 1e10),
+                  integer("sample_every", 1000, "steps between samples of the totals", 1, 1e9),
+              }});
   s.required_effects = {"fluid", "membrane", "coupling"};
   s.measures = {
       {"mass_drift_rel", "", "largest |M - M0| / M0 over the samples, fluid plus nodes"},

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "harness/checkpoint.hpp"
+#include "harness/measure/averaging_window.hpp"
 #include "harness/measure/block_mean.hpp"
 #include "harness/measure/boundary_correction.hpp"
 #include "harness/measure/fluid_at_points.hpp"
@@ -15,101 +15,72 @@
 #include "harness/measure/suspension_near_sphere.hpp"
 #include "harness/protocols/drag_setup.hpp"
 #include "harness/protocols/registry.hpp"
+#include "harness/sampled_loop.hpp"
 #include "harness/snapshot/snapshot_series.hpp"
 #include "solver/mesh/measures.hpp"
 
 namespace cytosol::harness {
 namespace {
 
-PointOutcome run(const Params& p, Progress& progress) {
-  const double L = p.num("box_um"), R = p.num("sphere_radius_um"), F = p.num("force_nN");
-  const double eta0 = p.num("viscosity_mPas");
-  // Checked before the empty box runs: the window's samples fill the blocks and two halves.
-  const std::int64_t samples = p.integer("average_steps") / p.integer("sample_every");
-  const int blocks = p.integer("blocks");
-  if (samples < std::max(2, blocks))
-    throw BadInput("average_steps / sample_every leaves " + std::to_string(samples) +
-                   " samples in the window, fewer than blocks = " + std::to_string(blocks) +
-                   " (and 2): lengthen average_steps or shorten sample_every");
+// The same sphere in the same box without DPs, to terminal velocity: the boundary correction
+// at this R / L, exactly (drag_in_empty_box).
+json empty_box(const Params& p, Progress& progress) {
+  const EmptyBoxDrag e = drag_in_empty_box(p, progress);
+  return {{"v_term_um_us", e.v_term_um_us},
+          {"u_term_um_us", e.u_term_um_us},
+          {"v_inf_um_us", e.v_inf_um_us},
+          {"converged", e.steady.converged},
+          {"cost", e.cost}};
+}
 
-  // The empty box's outcome; a suspension checkpoint carries it, so a run resumed in the
-  // suspension does not run the empty box again.
-  json empty;
-  PointCheckpoint& cp = progress.checkpoint();
-  if (cp.pending_stage() != "suspension") {
-    const EmptyBoxDrag e = drag_in_empty_box(p, progress);
-    double cost_s = 0;
-    for (const auto& [effect, effect_s] : e.by_effect_s) cost_s += effect_s;
-    empty = {{"v_term_um_us", e.v_term_um_us},
-             {"u_term_um_us", e.u_term_um_us},
-             {"v_inf_um_us", e.v_inf_um_us},
-             {"steps", e.steady.steps},
-             {"converged", e.steady.converged},
-             {"fluid_node_updates", e.fluid_node_updates},
-             {"cost_s", cost_s}};
-  }
+// What the suspension's sampling carries from one sample to the next. The empty box's outcome
+// rides along, so that a run resumed in the suspension does not run the empty box again.
+struct Suspension {
+  json empty_box;
+  double x_start_um = 0;
+  std::size_t leaks = 0;                 // the most DPs inside the sphere at any sample
+  std::vector<double> t_us, v_mm_s;      // every sample: the approach to terminal velocity
+  std::vector<double> v, u, shear, lag;  // the window's samples
+  std::vector<double> density;  // the DP density against the distance from the surface, summed
+  NLOHMANN_DEFINE_TYPE_INTRUSIVE(Suspension, empty_box, x_start_um, leaks, t_us, v_mm_s, v, u,
+                                 shear, lag, density)
+};
 
-  Scene scene;
-  DraggedSphere d = add_dragged_sphere(scene, p);
-  const SphereInSuspension dps = add_suspension_around_sphere(scene, d, p);
-  scene.check_time_step();
-  SnapshotSeries& snapshots = progress.snapshots();
-  snapshots.watch(scene, d.fluid_setup.units);
-  snapshots.moment(scene, "seeded");
-
+// Samples the sphere in the suspension every sample_every steps over the warmup and the window.
+void sample_suspension(Scene& scene, const DraggedSphere& d, const SphereInSuspension& dps,
+                       const Params& p, Progress& progress, Suspension& st) {
   const PointSet& nodes = scene.world.points[d.sphere.set];
-  const std::int64_t warmup = p.integer("warmup_steps"), average = p.integer("average_steps"),
-                     every = p.integer("sample_every");
-  double x_start_um = node_centroid(nodes.x).x();
-  std::size_t leaks = dps.confinement->leaks(scene.world);
-  std::vector<double> t_us, v_mm_s, v, u, shear, lag;
-  // The DP density against the distance from the surface, summed over the window's samples.
-  const double bin_um = p.num("near_sphere_bin_um");
-  const int bins = std::max(1, int(std::lround(p.num("near_sphere_um") / bin_um)));
-  std::vector<double> density(bins, 0.0);
-  std::int64_t s = 0;
-  if (const json loop = cp.resume(scene, "suspension"); !loop.is_null()) {
-    empty = loop.at("empty_box");
-    loop.at("s").get_to(s), loop.at("x_start_um").get_to(x_start_um),
-        loop.at("leaks").get_to(leaks);
-    loop.at("t_us").get_to(t_us), loop.at("v_mm_s").get_to(v_mm_s);
-    loop.at("v").get_to(v), loop.at("u").get_to(u), loop.at("shear").get_to(shear),
-        loop.at("lag").get_to(lag);
-    loop.at("density").get_to(density);
-  }
-  progress.begin(warmup + average);
-  for (; s < warmup + average; s += every) {
-    scene.run(every);
-    progress.update(s + every);
-    leaks = std::max(leaks, dps.confinement->leaks(scene.world));
-    t_us.push_back(scene.world.time_us());
-    v_mm_s.push_back(mean_velocity_x(nodes) * 1e3);
-    if (s + every > warmup) {
-      const Vec3 centre = node_centroid(nodes.x);
-      const PointSet& dp = scene.world.points[dps.dp_set];
-      v.push_back(mean_velocity_x(nodes));
-      u.push_back(mean_fluid_velocity_x(*d.fluid, d.fluid_setup.units, nodes.x));
-      shear.push_back(pole_shear_rate_per_us(*d.fluid, d.fluid_setup.units, centre, R,
-                                             p.num("pole_from_um"), p.num("pole_to_um")));
-      lag.push_back(dp_lag_near_sphere(*d.fluid, d.fluid_setup.units, dp, centre, R,
-                                       p.num("near_sphere_um")));
-      const auto now = dp_density_near_sphere(dp, centre, R, bin_um, bins, dps.n_per_um3);
-      for (int i = 0; i < bins; ++i) density[i] += now[i];
-    }
-    cp.boundary(scene, "suspension",
-                {{"empty_box", empty},
-                 {"s", s + every},
-                 {"x_start_um", x_start_um},
-                 {"leaks", leaks},
-                 {"t_us", t_us},
-                 {"v_mm_s", v_mm_s},
-                 {"v", v},
-                 {"u", u},
-                 {"shear", shear},
-                 {"lag", lag},
-                 {"density", density}});
-  }
-  snapshots.moment(scene, "end");  // the window's last sample: the sphere at terminal velocity
+  const double R = p.num("sphere_radius_um"), bin_um = p.num("near_sphere_bin_um");
+  const AveragingWindow w = averaging_window(p);
+  SampledLoop loop(scene, progress, "suspension", st);
+  loop.run((w.warmup + w.average + w.every - 1) / w.every, w.every, [&](std::int64_t i) {
+    st.leaks = std::max(st.leaks, dps.confinement->leaks(scene.world));
+    st.t_us.push_back(scene.world.time_us());
+    st.v_mm_s.push_back(mean_velocity_x(nodes) * 1e3);
+    if ((i + 1) * w.every <= w.warmup) return;
+    const Vec3 centre = node_centroid(nodes.x);
+    const PointSet& dp = scene.world.points[dps.dp_set];
+    st.v.push_back(mean_velocity_x(nodes));
+    st.u.push_back(mean_fluid_velocity_x(*d.fluid, d.fluid_setup.units, nodes.x));
+    st.shear.push_back(pole_shear_rate_per_us(*d.fluid, d.fluid_setup.units, centre, R,
+                                              p.num("pole_from_um"), p.num("pole_to_um")));
+    st.lag.push_back(
+        dp_lag_near_sphere(*d.fluid, d.fluid_setup.units, dp, centre, R, p.num("near_sphere_um")));
+    const auto bins = int(st.density.size());
+    const auto now = dp_density_near_sphere(dp, centre, R, bin_um, bins, dps.n_per_um3);
+    for (int b = 0; b < bins; ++b) st.density[b] += now[b];
+  });
+}
+
+// Viscosity from Stokes' law with the boundary-corrected velocity, and what says whether the
+// window was terminal and how the DPs moved.
+PointOutcome measure(const Scene& scene, const DraggedSphere& d, const SphereInSuspension& dps,
+                     const Params& p, Suspension& st) {
+  const double L = p.num("box_um"), R = p.num("sphere_radius_um"), F = p.num("force_nN");
+  const int blocks = p.integer("blocks");
+  const PointSet& nodes = scene.world.points[d.sphere.set];
+  const json& empty = st.empty_box;
+  const std::vector<double>& v = st.v;
   // The boundary correction at this R / L: the empty box at the same grid, L and R, read with
   // the same velocity (the nodes', or the fluid's at the nodes) as the suspension.
   const double v_inf = empty.at("v_inf_um_us").get<double>();
@@ -123,34 +94,30 @@ PointOutcome run(const Params& p, Progress& progress) {
   const auto [v_first, v_second] = half_means(v);
   const double x_end_um = node_centroid(nodes.x).x();
   const auto [v_mean, v_err] = block_mean(v, blocks);
-  const auto [shear_mean, shear_err] = block_mean(shear, blocks);
-  const auto [lag_mean, lag_err] = block_mean(lag, blocks);
+  const auto [shear_mean, shear_err] = block_mean(st.shear, blocks);
+  const auto [lag_mean, lag_err] = block_mean(st.lag, blocks);
   const double v_corr = corrected_velocity(correction, v_mean, R / L);
   const double eta = stokes_viscosity_mPas(F, R, v_corr);
   // The same viscometer read with the fluid's velocity at the nodes in both boxes: without the
   // slip F_fluid / (N gamma) that the finite coupling adds to the nodes' velocity, and that
   // does not scale with the medium's viscosity as the rest of the velocity does.
   const double u_term = empty.at("u_term_um_us").get<double>();
-  const double u_mean = block_mean(u, blocks).first;
+  const double u_mean = block_mean(st.u, blocks).first;
   const double u_corr = corrected_velocity(correction_from(u_term), u_mean, R / L);
   const std::size_t n_dp = scene.world.points[dps.dp_set].size();
 
   PointOutcome out;
-  out.effects = scene.effect_names();
-  out.steps = warmup + average + empty.at("steps").get<std::int64_t>();
-  out.fluid_node_updates =
-      double(d.fluid->nodes()) * (warmup + average) + empty.at("fluid_node_updates").get<double>();
-  out.by_effect_s = scene.cost_by_effect_s();
-  out.by_effect_s["empty_box_reference"] = empty.at("cost_s").get<double>();
+  out.cost.add(scene);
+  out.cost.add(empty.at("cost").get<PointCost>());
   out.measured["viscosity_mPas"] = eta;
   out.measured["viscosity_mPas_stderr"] = eta * v_err / v_mean;
-  out.measured["relative_viscosity"] = eta / eta0;
+  out.measured["relative_viscosity"] = eta / p.num("viscosity_mPas");
   out.measured["viscosity_fluid_velocity_mPas"] = stokes_viscosity_mPas(F, R, u_corr);
   out.measured["viscosity_uncorrected_mPas"] = stokes_viscosity_mPas(F, R, v_mean);
   out.measured["velocity_mm_s"] = v_mean * 1e3;
   out.measured["velocity_corrected_mm_s"] = v_corr * 1e3;
   out.measured["velocity_drift_rel"] = (v_second - v_first) / v_mean;
-  out.measured["travel_um"] = x_end_um - x_start_um;
+  out.measured["travel_um"] = x_end_um - st.x_start_um;
   out.measured["pole_to_wall_um"] = L - R - x_end_um;
   out.measured["empty_box_velocity_mm_s"] = v_term * 1e3;
   out.measured["slip_mm_s"] = (v_mean - u_mean) * 1e3;
@@ -165,7 +132,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["shear_rate_gap_s"] = v_corr / (0.5 * L - R) * 1e6;
   out.measured["dp_lag"] = lag_mean;
   out.measured["dp_lag_stderr"] = lag_err;
-  out.measured["leaks"] = double(leaks);
+  out.measured["leaks"] = double(st.leaks);
   out.measured["n_particles"] = double(n_dp);
   out.measured["phi_suspension"] = dps.phi;
   out.measured["relax_iterations"] = dps.relaxed.iterations;
@@ -173,11 +140,41 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["coupling_gamma_fg_us"] = d.sphere.gamma;
   out.measured["dp_coupling_gamma_fg_us"] = dps.dp_gamma_fg_us;
   std::vector<double> s_um;
-  for (int i = 0; i < bins; ++i) s_um.push_back((i + 0.5) * bin_um);
-  for (double& n : density) n /= double(v.size());
-  out.series = {
-      {"t_us", t_us}, {"v_mm_s", v_mm_s}, {"near_sphere_s_um", s_um}, {"dp_density_rel", density}};
+  for (std::size_t i = 0; i < st.density.size(); ++i)
+    s_um.push_back((double(i) + 0.5) * p.num("near_sphere_bin_um"));
+  for (double& n : st.density) n /= double(v.size());
+  out.series = {{"t_us", st.t_us},
+                {"v_mm_s", st.v_mm_s},
+                {"near_sphere_s_um", s_um},
+                {"dp_density_rel", st.density}};
   return out;
+}
+
+PointOutcome run(const Params& p, Progress& progress) {
+  // Checked before the empty box runs: the window's samples fill the blocks and two halves.
+  const std::int64_t samples = p.integer("average_steps") / p.integer("sample_every");
+  const int blocks = p.integer("blocks");
+  if (samples < std::max(2, blocks))
+    throw BadInput("average_steps / sample_every leaves " + std::to_string(samples) +
+                   " samples in the window, fewer than blocks = " + std::to_string(blocks) +
+                   " (and 2): lengthen average_steps or shorten sample_every");
+  Suspension st;
+  if (progress.checkpoint().pending_stage() != "suspension") st.empty_box = empty_box(p, progress);
+
+  Scene scene;
+  DraggedSphere d = add_dragged_sphere(scene, p);
+  const SphereInSuspension dps = add_suspension_around_sphere(scene, d, p);
+  progress.snapshots().watch(scene, d.fluid_setup.units);
+  progress.snapshots().moment(scene, "seeded");
+  const PointSet& nodes = scene.world.points[d.sphere.set];
+  st.x_start_um = node_centroid(nodes.x).x();
+  st.leaks = dps.confinement->leaks(scene.world);
+  const double bin_um = p.num("near_sphere_bin_um");
+  st.density.assign(std::max(1, int(std::lround(p.num("near_sphere_um") / bin_um))), 0.0);
+  sample_suspension(scene, d, dps, p, progress, st);
+  progress.snapshots().moment(scene,
+                              "end");  // the window's last sample: the sphere at terminal velocity
+  return measure(scene, d, dps, p, st);
 }
 
 }  // namespace
@@ -190,26 +187,22 @@ ProtocolSpec drag_in_suspension_protocol() {
           "viscosity from Stokes' law with the velocity corrected by the same box without DPs; "
           "shear rate from the velocity gradient at the poles.";
   s.parameters = concat(
-      concat(concat(concat(concat(fluid_parameters(), sphere_parameters()),
-                           membrane_parameters(paper_sphere_params(), "sphere")),
-                    drag_parameters()),
-             steady_parameters()),
-      concat(
-          suspension_parameters(),
-          {
-              integer("warmup_steps", 5000, "steps in the suspension before averaging", 0, 1e9),
-              integer("average_steps", 10000, "steps averaged over", 1, 1e9),
-              integer("sample_every", 100, "steps between samples of velocity and shear", 1, 1e9),
-              integer("blocks", 10, "blocks of the standard errors", 2, 1e6),
-              positive("near_sphere_um", "um", 3.0,
-                       "DPs within this of the surface give dp_lag and the density profile", 1e3),
-              positive("near_sphere_bin_um", "um", 0.25, "shell width of the density profile", 1e3),
-              number("pole_from_um", "um", 1.0, "shear-rate window beyond the surface: start", 0,
-                     1e3),
-              positive("pole_to_um", "um", 3.0, "shear-rate window beyond the surface: end", 1e3),
-          }));
-  s.required_effects = {"fluid", "walls", "membrane", "particles", "confinement", "coupling",
-                        "external"};
+      {drag_in_empty_box_parameters(),
+       suspension_parameters(),
+       averaging_parameters({.warmup_steps = 5000,
+                             .average_steps = 10000,
+                             .min_average_steps = 1,
+                             .sample_every = 100,
+                             .sampled = "velocity and shear",
+                             .blocks = 10}),
+       {
+           positive("near_sphere_um", "um", 3.0,
+                    "DPs within this of the surface give dp_lag and the density profile", 1e3),
+           positive("near_sphere_bin_um", "um", 0.25, "shell width of the density profile", 1e3),
+           number("pole_from_um", "um", 1.0, "shear-rate window beyond the surface: start", 0, 1e3),
+           positive("pole_to_um", "um", 3.0, "shear-rate window beyond the surface: end", 1e3),
+       }});
+  s.required_effects = {"fluid", "membrane", "particles", "confinement", "coupling", "point_loads"};
   s.measures = {
       {"viscosity_mPas", "mPa s", "F / (6 pi R v_corrected) (Eq. 5)"},
       {"relative_viscosity", "", "viscosity over the fluid's"},

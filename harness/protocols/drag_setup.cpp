@@ -20,33 +20,39 @@ std::vector<KeySpec> drag_parameters() {
   };
 }
 
-std::vector<KeySpec> steady_parameters() {
-  return {
-      integer("check_every", 1000, "steps between probes of the sphere velocity", 1, 1e7),
-      positive("steady_tol", "", 1e-4, "relative change per probe that counts as terminal", 1.0),
-      integer("min_steps", 5000, "steps before the steady test may stop the run", 0, 1e9),
-      integer("max_steps", 400000, "the run stops here if not yet terminal", 1, 1e10),
-  };
+std::vector<KeySpec> terminal_velocity_parameters() {
+  return steady_parameters({.probe = "the sphere's velocity",
+                            .check_every = 1000,
+                            .steady_tol = 1e-4,
+                            .steady_halfway_tol = std::nullopt,
+                            .min_steps = 5000,
+                            .max_steps = 400000});
+}
+
+std::vector<KeySpec> drag_in_empty_box_parameters() {
+  return concat({fluid_parameters(), sphere_parameters(),
+                 membrane_parameters(paper_sphere_params(), "sphere"), drag_parameters(),
+                 terminal_velocity_parameters()});
 }
 
 std::vector<KeySpec> suspension_parameters() {
-  return concat(dp_parameters({.phi = 0.5, .r_h_um = 0.5, .gamma_dpd = 3.0}),
-                {integer("relax_max_iterations", 20000, "cap on the seeding's relaxation", 0, 1e9),
-                 positive("outer_c_star_r_h", "r_h", confinement::outer_confinement(1.0).c_star_um,
-                          "cutoff c* of the outer DP-sphere repulsion in units of r_h (Table A4: "
-                          "1.25): the DP-free layer around the sphere; the sphere's edge rule "
-                          "bounds it below",
-                          100.0),
-                 number("outer_gamma_dpd", "nN s/m", 0.0,
-                        "DPD dissipation between each DP and the sphere's nodes within "
-                        "outer_c_dpd_r_h: the sphere's tangential grip on the DPs, beyond the "
-                        "paper (Table A4's F*_soft is central; 0 is the paper's model)",
-                        0.0, 1e3),
-                 number("outer_c_dpd_r_h", "r_h", 2.0,
-                        "cutoff of that dissipation in units of r_h: the DP pairs' c_DPD = 2 r_h, "
-                        "so a node grips the DPs a DP there would (0 takes the outer c*)",
-                        0.0, 100.0),
-                 seeding_file_parameter()});
+  return concat({dp_parameters({.phi = 0.5, .r_h_um = 0.5, .gamma_dpd = 3.0}),
+                 {integer("relax_max_iterations", 20000, "cap on the seeding's relaxation", 0, 1e9),
+                  positive("outer_c_star_r_h", "r_h", confinement::outer_confinement(1.0).c_star_um,
+                           "cutoff c* of the outer DP-sphere repulsion in units of r_h (Table A4: "
+                           "1.25): the DP-free layer around the sphere; the sphere's edge rule "
+                           "bounds it below",
+                           100.0),
+                  number("outer_gamma_dpd", "nN s/m", 0.0,
+                         "DPD dissipation between each DP and the sphere's nodes within "
+                         "outer_c_dpd_r_h: the sphere's tangential grip on the DPs, beyond the "
+                         "paper (Table A4's F*_soft is central; 0 is the paper's model)",
+                         0.0, 1e3),
+                  number("outer_c_dpd_r_h", "r_h", 2.0,
+                         "cutoff of that dissipation in units of r_h: the DP pairs' c_DPD = 2 r_h, "
+                         "so a node grips the DPs a DP there would (0 takes the outer c*)",
+                         0.0, 100.0),
+                  seeding_file_parameter()}});
 }
 
 DraggedSphere add_dragged_sphere(Scene& scene, const Params& p) {
@@ -143,7 +149,6 @@ double coupling_force_share(const Cell& sphere, double slip_um_us, double force_
 EmptyBoxDrag drag_in_empty_box(const Params& p, Progress& progress) {
   Scene scene;
   const DraggedSphere d = add_dragged_sphere(scene, p);
-  scene.check_time_step();
   const PointSet& nodes = scene.world.points[d.sphere.set];
   EmptyBoxDrag out;
   auto probe = [&] {
@@ -159,19 +164,14 @@ EmptyBoxDrag drag_in_empty_box(const Params& p, Progress& progress) {
     j.at("t_us").get_to(out.t_us), j.at("v_mm_s").get_to(out.v_mm_s);
   };
   const SteadyCheckpoint checkpoint("empty_box", save, load);
-  out.steady = run_to_steady(scene, probe,
-                             {p.integer("check_every"), p.num("steady_tol"), 0.0,
-                              p.integer("min_steps"), p.integer("max_steps")},
-                             progress, checkpoint);
+  out.steady = run_to_steady(scene, probe, steady_criterion(p), progress, checkpoint);
   out.v_term_um_us = mean_velocity_x(nodes);
   out.u_term_um_us = mean_fluid_velocity_x(*d.fluid, d.fluid_setup.units, nodes.x);
   out.v_inf_um_us =
       stokes_velocity_um_us(p.num("force_nN"), p.num("viscosity_mPas"), p.num("sphere_radius_um"));
   out.sphere = d.sphere;
   out.displacement_um = (node_centroid(nodes.x) - x0).norm();
-  out.effects = scene.effect_names();
-  out.by_effect_s = scene.cost_by_effect_s();
-  out.fluid_node_updates = double(d.fluid->nodes()) * out.steady.steps;
+  out.cost.add(scene);
   return out;
 }
 

@@ -19,8 +19,11 @@ namespace cytosol::harness {
 
 // box_um, force_nN.
 std::vector<KeySpec> drag_parameters();
-// check_every, steady_tol, min_steps, max_steps: when the empty-box sphere is terminal.
-std::vector<KeySpec> steady_parameters();
+// The steady-state keys (steady_state.hpp) of the empty-box sphere: when it is terminal.
+std::vector<KeySpec> terminal_velocity_parameters();
+// Everything drag_in_empty_box reads: the fluid, the sphere and its membrane (Table A2's
+// sphere), drag_parameters and terminal_velocity_parameters.
+std::vector<KeySpec> drag_in_empty_box_parameters();
 
 struct DraggedSphere {
   FluidSetup fluid_setup;
@@ -63,7 +66,7 @@ double mean_velocity_x(const PointSet& nodes);
 double coupling_force_share(const Cell& sphere, double slip_um_us, double force_nN);
 
 // The Stokes sweep's experiment: the sphere in the box without particles, run until its
-// velocity is terminal (steady_parameters).
+// velocity is terminal (terminal_velocity_parameters).
 struct EmptyBoxDrag {
   double v_term_um_us = 0.0;
   double v_inf_um_us = 0.0;  // Stokes, F / (6 pi eta R)
@@ -72,9 +75,7 @@ struct EmptyBoxDrag {
   Cell sphere;
   double displacement_um = 0.0;
   std::vector<double> t_us, v_mm_s;  // the approach to v_term
-  std::vector<std::string> effects;
-  std::map<std::string, double> by_effect_s;
-  double fluid_node_updates = 0.0;
+  PointCost cost;
 };
 EmptyBoxDrag drag_in_empty_box(const Params& p, Progress& progress);
 

@@ -20,10 +20,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   const EmptyBoxDrag d = drag_in_empty_box(p, progress);
   const double ratio = d.v_term_um_us / d.v_inf_um_us;
   PointOutcome out;
-  out.effects = d.effects;
-  out.steps = d.steady.steps;
-  out.fluid_node_updates = d.fluid_node_updates;
-  out.by_effect_s = d.by_effect_s;
+  out.cost = d.cost;
   out.measured["terminal_velocity_mm_s"] = d.v_term_um_us * 1e3;
   out.measured["v_inf_mm_s"] = d.v_inf_um_us * 1e3;
   out.measured["boundary_effect_pct"] = 100.0 * (ratio - 1.0);
@@ -138,14 +135,12 @@ ProtocolSpec drag_sphere_protocol() {
   s.name = "drag_sphere";
   s.doc = "Falling-sphere viscometer (Section 5.2.2, Table 2, Figure 4): a membrane sphere dragged "
           "by a force through fluid at rest in a closed cube; terminal velocity against Stokes.";
-  s.parameters = concat(concat(concat(concat(fluid_parameters(), sphere_parameters()),
-                                      membrane_parameters(paper_sphere_params(), "sphere")),
-                               drag_parameters()),
-                        concat(steady_parameters(),
-                               {text("group", "",
-                                     "a label that selects points in checks and figures (e.g. two radii at "
-                                     "one R/L); no physics")}));
-  s.required_effects = {"fluid", "walls", "membrane", "coupling", "external"};
+  s.parameters = concat(
+      {drag_in_empty_box_parameters(),
+       {text("group", "",
+             "a label that selects points in checks and figures (e.g. two radii at one R/L); no "
+             "physics")}});
+  s.required_effects = {"fluid", "membrane", "coupling", "point_loads"};
   s.measures = {
       {"terminal_velocity_mm_s", "mm/s", "mean node velocity along the force at the end"},
       {"v_inf_mm_s", "mm/s", "Stokes: F / (6 pi eta R)"},

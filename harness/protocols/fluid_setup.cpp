@@ -26,9 +26,10 @@ std::vector<KeySpec> fluid_parameters() {
   };
 }
 
-std::vector<KeySpec> concat(std::vector<KeySpec> a, const std::vector<KeySpec>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
+std::vector<KeySpec> concat(std::initializer_list<std::vector<KeySpec>> groups) {
+  std::vector<KeySpec> all;
+  for (const auto& g : groups) all.insert(all.end(), g.begin(), g.end());
+  return all;
 }
 
 FluidSetup fluid_setup(const Params& p, const Vec3& size_um, std::array<bool, 3> walls) {

@@ -2,6 +2,7 @@
 // Fluid parameters shared by every protocol with a lattice, and the one place
 // that turns them into lattice units (solver/units) and FluidParams.
 #include <array>
+#include <initializer_list>
 #include <vector>
 
 #include "harness/protocol.hpp"
@@ -28,7 +29,7 @@ void set_box(Scene& scene, const FluidSetup& fs);
 // Builds the lattice as the scene's fluid effect.
 Fluid& add_fluid(Scene& scene, const FluidSetup& fs);
 
-// Concatenates parameter lists (protocol-specific ones after the shared ones).
-std::vector<KeySpec> concat(std::vector<KeySpec> a, const std::vector<KeySpec>& b);
+// A protocol's parameters from its groups, in order (the shared groups first, its own last).
+std::vector<KeySpec> concat(std::initializer_list<std::vector<KeySpec>> groups);
 
 }  // namespace cytosol::harness

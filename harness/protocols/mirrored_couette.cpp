@@ -29,8 +29,8 @@ PointOutcome run(const Params& p, Progress& progress) {
   Scene scene;
   set_box(scene, fs);
   auto& fluid = add_fluid(scene, fs);
-  scene.add(std::make_unique<LayerForce>(fluid, 2, mid, Vec3(u.force_density_to_lattice(f_density), 0, 0)));
-  scene.check_time_step();
+  scene.add(std::make_unique<LayerForce>(fluid, 2, mid,
+                                         Vec3(u.force_density_to_lattice(f_density), 0, 0)));
   const double h = 0.5 * H, eta0 = p.num("viscosity_mPas");
   // The build knows the flow it drives: the analytic mid-plane velocity sigma h / (2 eta).
   const std::string fast = mach_warning(u.velocity_to_lattice(sigma * h / (2 * eta0)),
@@ -38,17 +38,12 @@ PointOutcome run(const Params& p, Progress& progress) {
   if (!fast.empty()) warn("mirrored_couette: " + fast);
 
   auto u_mid = [&] { return fluid.velocity(0, 0, mid).x(); };
-  const auto ss = run_to_steady(scene, u_mid,
-                                {p.integer("check_every"), p.num("steady_tol"), 0.0,
-                                 p.integer("check_every"), p.integer("max_steps")},
-                                progress, SteadyCheckpoint("steady"));
+  const auto ss =
+      run_to_steady(scene, u_mid, steady_criterion(p), progress, SteadyCheckpoint("steady"));
 
   const double u_mid_um_us = u.velocity_from_lattice(u_mid());
   PointOutcome out;
-  out.effects = scene.effect_names();
-  out.steps = ss.steps;
-  out.fluid_node_updates = double(fluid.nodes()) * ss.steps;
-  out.by_effect_s = scene.cost_by_effect_s();
+  out.cost.add(scene);
 
   std::vector<double> z_um, u_mm_s, u_exact, z_lower, u_lower;
   double worst = 0;
@@ -87,20 +82,28 @@ ProtocolSpec mirrored_couette_protocol() {
   s.name = "mirrored_couette";
   s.doc = "Mirrored Couette viscometer (Section 5.2.1, Figure 2): walls at z = 0 and z = H, a force "
           "in x on the mid-plane layer; viscosity from the force per area and the shear rate u/h.";
-  s.parameters = concat(fluid_parameters(), {
-      positive("channel_height_um", "um", 21.0, "H, wall to wall; an odd number of grid cells", 1e4),
-      positive("width_um", "um", 4.0, "periodic extent in x and y", 1e4),
-      positive("layer_stress_Pa", "Pa", 0.168, "force per area on the mid-plane layer", 1e3),
-      integer("check_every", 500, "steps between steady-state probes", 1, 1e7),
-      positive("steady_tol", "", 1e-7, "relative change of u_mid per probe that counts as steady", 1.0),
-      integer("max_steps", 200000, "the run stops here if not yet steady", 1, 1e9),
-  });
-  s.required_effects = {"fluid", "walls", "external"};
+  s.parameters = concat(
+      {fluid_parameters(),
+       {
+           positive("channel_height_um", "um", 21.0, "H, wall to wall; an odd number of grid cells",
+                    1e4),
+           positive("width_um", "um", 4.0, "periodic extent in x and y", 1e4),
+           positive("layer_stress_Pa", "Pa", 0.168, "force per area on the mid-plane layer", 1e3),
+       },
+       steady_parameters({.probe = "u_mid",
+                          .check_every = 500,
+                          .steady_tol = 1e-7,
+                          .steady_halfway_tol = std::nullopt,
+                          .min_steps = std::nullopt,
+                          .max_steps = 200000})});
+  s.required_effects = {"fluid", "layer_force"};
   s.measures = {
       {"viscosity_mPas", "mPa s", "sigma (h - agrid/4) / (2 u_mid), harness/measure/couette.hpp"},
       {"shear_rate_s", "1/s", "u_mid / h"},
-      {"viscosity_fit_mPas", "mPa s", "from the slope of a line fitted to the lower half"},
-      {"shear_rate_fit_s", "1/s", "slope of the fitted line"},
+      {"viscosity_fit_mPas", "mPa s", "from the slope of a line fitted to the lower half",
+       "two or more layers below the mid-plane"},
+      {"shear_rate_fit_s", "1/s", "slope of the fitted line",
+       "two or more layers below the mid-plane"},
       {"viscosity_error_rel", "", "abs(eta - eta_fluid) / eta_fluid"},
       {"profile_error_rel", "", "largest deviation from the analytic profile over u_mid"},
       {"tau", "", "relaxation time in lattice units"},

@@ -7,6 +7,7 @@
 // (harness/measure/couette.hpp).
 #include <cmath>
 
+#include "harness/measure/averaging_window.hpp"
 #include "harness/measure/block_mean.hpp"
 #include "harness/measure/couette.hpp"
 #include "harness/measure/line_fit.hpp"
@@ -59,8 +60,8 @@ PointOutcome run(const Params& p, Progress& progress) {
   scene.add(std::make_unique<particles::ParticleEffect>(0, dp_particles(p)));
   auto& loads = scene.add(std::make_unique<PointLoads>());
   loads.add({0, forced, Vec3(sigma * W * W, 0, 0)});
-  scene.add(std::make_unique<FrictionCoupling>(fluid, u)).couple(0, gamma_c, dp_coupling_implicit(p));
-  scene.check_time_step();
+  scene.add(std::make_unique<FrictionCoupling>(fluid, u))
+      .couple(0, gamma_c, dp_coupling_implicit(p));
 
   const auto warmup = p.integer("warmup_steps"), average = p.integer("average_steps"),
              every = p.integer("sample_every");
@@ -94,10 +95,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   const auto [sl, sl_err] = block_mean(slope, 10);
   const double h = 0.5 * H;
   PointOutcome out;
-  out.effects = scene.effect_names();
-  out.steps = warmup + average;
-  out.fluid_node_updates = double(fluid.nodes()) * out.steps;
-  out.by_effect_s = scene.cost_by_effect_s();
+  out.cost.add(scene);
   const double eta = couette_viscosity_from_slope(sigma, sl);
   out.measured["viscosity_mPas"] = eta;
   out.measured["viscosity_mPas_stderr"] = eta * sl_err / sl;
@@ -134,26 +132,30 @@ ProtocolSpec parallel_plates_protocol() {
           "the DPs of the middle layer, DPs fixed at the walls; viscosity from the force per area "
           "and the time-averaged shear rate of the bulk (also u_mid / h).";
   s.parameters = concat(
-      concat(fluid_parameters(), dp_parameters({.phi = 0.5, .r_h_um = 0.5, .gamma_dpd = 3.0})),
-      {
-          positive("channel_height_um", "um", 21.0, "H, wall to wall; an odd number of grid cells",
-                   1e4),
-          positive("width_um", "um", 10.0, "periodic extent in x and y", 1e4),
-          positive("layer_stress_Pa", "Pa", 0.5, "total force on the forced DPs per wall area",
-                   1e3),
-          positive("wall_layer_rh", "r_h", 2.0, "DPs this close to a wall (in r_h) are held fixed",
-                   100),
-          positive("forced_layer_rh", "r_h", 2.0, "thickness (in r_h) of the forced middle layer",
-                   100),
-          text("group", "",
-               "a label that selects points in checks and figures (e.g. the paper's table); no "
-               "physics"),
-          seeding_file_parameter(),
-          integer("warmup_steps", 10000, "steps before averaging", 0, 1e9),
-          integer("average_steps", 20000, "steps averaged over", 10, 1e9),
-          integer("sample_every", 100, "steps between samples of the profile", 1, 1e9),
-      });
-  s.required_effects = {"fluid", "walls", "particles", "coupling", "external"};
+      {fluid_parameters(),
+       dp_parameters({.phi = 0.5, .r_h_um = 0.5, .gamma_dpd = 3.0}),
+       {
+           positive("channel_height_um", "um", 21.0, "H, wall to wall; an odd number of grid cells",
+                    1e4),
+           positive("width_um", "um", 10.0, "periodic extent in x and y", 1e4),
+           positive("layer_stress_Pa", "Pa", 0.5, "total force on the forced DPs per wall area",
+                    1e3),
+           positive("wall_layer_rh", "r_h", 2.0, "DPs this close to a wall (in r_h) are held fixed",
+                    100),
+           positive("forced_layer_rh", "r_h", 2.0, "thickness (in r_h) of the forced middle layer",
+                    100),
+           text("group", "",
+                "a label that selects points in checks and figures (e.g. the paper's table); no "
+                "physics"),
+           seeding_file_parameter(),
+       },
+       averaging_parameters({.warmup_steps = 10000,
+                             .average_steps = 20000,
+                             .min_average_steps = 10,
+                             .sample_every = 100,
+                             .sampled = "the profile",
+                             .blocks = std::nullopt})});
+  s.required_effects = {"fluid", "particles", "coupling", "point_loads"};
   s.measures = {
       {"viscosity_mPas", "mPa s", "sigma / (2 slope), slope of the bulk profile between the wall and forced layers, time-averaged"},
       {"shear_rate_s", "1/s", "that bulk slope"},

@@ -65,8 +65,8 @@ PointOutcome run(const Params& p, Progress& progress) {
     progress.update(r + 1);
   }
   PointOutcome out;
-  out.effects = p.effects();
-  out.steps = static_cast<std::int64_t>(iterations);
+  out.cost.effects = p.effects();  // no scene: the relaxations
+  out.cost.steps = static_cast<std::int64_t>(iterations);
   out.measured["d_min_um"] = d_min;
   out.measured["n_pairs"] = static_cast<double>(n_pairs_max);
   out.measured["n_particles"] = static_cast<double>(n);
@@ -119,9 +119,11 @@ ProtocolSpec phi_overlap_protocol() {
       {"leaks", "", "DPs outside the cell after relaxation, summed over replications (rbc)"},
       {"accessible_volume_rel", "",
        "the cell's volume a DP centre reaches farther than c* from every node, over the "
-       "cell's (rbc)"},
+       "cell's",
+       "boundaries rbc"},
       {"phi_accessible", "",
-       "the DPs' volume over the accessible volume: their packing where they can be (rbc)"},
+       "the DPs' volume over the accessible volume: their packing where they can be",
+       "boundaries rbc"},
   };
   s.run = run;
   return s;

@@ -1,5 +1,5 @@
 #pragma once
-// One line per protocol: its spec-making function.
+// One line per protocol: its spec-making function (listed again in registry.cpp).
 #include "harness/protocol.hpp"
 
 namespace cytosol::harness {

@@ -5,6 +5,8 @@
 #include <memory>
 #include <numeric>
 
+#include "harness/measure/steady_state.hpp"
+
 namespace cytosol::harness {
 namespace {
 
@@ -32,6 +34,20 @@ std::vector<KeySpec> tweezers_parameters() {
       positive("end_fraction", "", 0.05,
                "fraction of the nodes, nearest each end, sharing the force", 0.5),
   };
+}
+
+std::vector<KeySpec> stretch_release_parameters() {
+  return concat(
+      {steady_parameters({.probe = "d_a",
+                          .check_every = 2000,
+                          .steady_tol = 1e-4,
+                          .steady_halfway_tol = 0.02,
+                          .min_steps = 20000,
+                          .max_steps = 400000}),
+       {number("release_us", "us", 0.0, "time followed after the release; 0: no release", 0.0, 1e8),
+        integer("release_sample_every", 200, "steps between samples of Eq. (7)", 1, 1e7),
+        positive("fit_window_us", "us", 10000.0,
+                 "t_c is fitted over [0, fit_window] after the release", 1e9)}});
 }
 
 TweezersScene add_tweezers_scene(Scene& scene, const Params& p) {

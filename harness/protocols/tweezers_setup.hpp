@@ -18,6 +18,9 @@ namespace cytosol::harness {
 
 // box_x_um, box_y_um, box_z_um, force_nN, end_fraction.
 std::vector<KeySpec> tweezers_parameters();
+// The stretch until d_a is steady (steady_state.hpp's keys) and the release: release_us,
+// release_sample_every, fit_window_us.
+std::vector<KeySpec> stretch_release_parameters();
 
 struct TweezersScene {
   FluidSetup fluid_setup;

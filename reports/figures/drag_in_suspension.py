@@ -20,7 +20,7 @@ def viscosity_vs_phi(result, refs, fig):
     paper_points(ax, refs, r"table4\.drag\.phi([\d.]+)\.viscosity_mPas", "paper: drag", marker="o", ms=8)
     paper_points(ax, refs, r"table4\.plates\.phi([\d.]+)\.viscosity_mPas", "paper: parallel plates", ms=8)
     ax.set_xlabel("phi")
-    ax.set_ylabel(axis_label("viscosity_mPas"))
+    ax.set_ylabel(axis_label("viscosity_mPas", units=result.units))
     ax.legend(fontsize=8)
 
 
@@ -50,7 +50,7 @@ def velocity(result, refs, fig):
     series = each_series(result, "t_us", "v_mm_s")
     for label, _, t, v in series:
         ax.plot(t, v, label=label or None)
-    ax.set_xlabel(axis_label("t_us"))
-    ax.set_ylabel(axis_label("v_mm_s"))
+    ax.set_xlabel(axis_label("t_us", units=result.units))
+    ax.set_ylabel(axis_label("v_mm_s", units=result.units))
     if any(label for label, *_ in series):
         ax.legend(fontsize=8)

@@ -19,8 +19,8 @@ def profile(result, refs, fig):
     if "u_analytic_mm_s" in s:
         ax.plot(s["z_um"], s["u_analytic_mm_s"], "-", color="black", lw=1, label="analytic")
     ax.plot(s["z_um"], s["u_mm_s"], "o", ms=4, color="tab:blue", label="simulated (node values)")
-    ax.set_xlabel(axis_label("z_um"))
-    ax.set_ylabel(axis_label("u_mm_s"))
+    ax.set_xlabel(axis_label("z_um", units=result.units))
+    ax.set_ylabel(axis_label("u_mm_s", units=result.units))
     ax.set_title(settings(point["parameters"], varying(result)) or result.name, fontsize=9)
     ax.legend()
 
@@ -44,6 +44,6 @@ def error_vs_dt(result, refs, fig):
                 color=colour, label=label)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel(axis_label("dt_us"))
-    ax.set_ylabel(axis_label("viscosity_error_rel"))
+    ax.set_xlabel(axis_label("dt_us", units=result.units))
+    ax.set_ylabel(axis_label("viscosity_error_rel", units=result.units))
     ax.legend(fontsize=7, ncol=2)

@@ -33,6 +33,6 @@ def viscosity_vs_radius(result, refs, fig):
     if (f["gamma_dpd"] == 0).all():
         ratio = refs.value("text.conservative_only.max_viscosity_ratio")
         ax.axhline(ratio * FLUID_MPAS, color="grey", ls="--", lw=1, label=f"{number(ratio)} × fluid viscosity")
-    ax.set_xlabel(axis_label("r_h_um"))
-    ax.set_ylabel(axis_label("viscosity_mPas"))
+    ax.set_xlabel(axis_label("r_h_um", units=result.units))
+    ax.set_ylabel(axis_label("viscosity_mPas", units=result.units))
     ax.legend(fontsize=7)

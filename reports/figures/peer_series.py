@@ -40,5 +40,5 @@ def against_espresso(result, refs, fig):
                 if x in s and y in s:
                     ax.plot([t * scale for t in s[x]], s[y], style, color=colour, label=f"{code}, {e['tag']}")
         ax.set_xlabel(xlabel)
-        ax.set_ylabel(axis_label(y))
+        ax.set_ylabel(axis_label(y, units=result.units))
         ax.legend(fontsize=6)

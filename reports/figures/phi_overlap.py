@@ -29,7 +29,7 @@ def overlap(result, refs, fig):
         left.axhline(2 * f["r_h_um"].iloc[0], color="black", ls=":", lw=1)
     for ax, measure in ((left, "d_min_um"), (right, "n_pairs")):
         ax.set_xlabel("phi")
-        ax.set_ylabel(axis_label(measure))
+        ax.set_ylabel(axis_label(measure, units=result.units))
         ax.legend(fontsize=7)
 
 
@@ -45,8 +45,8 @@ def room(result, refs, fig):
     for label, g in groups(f, ["c_star_r_h"]):
         g = g.sort_values("phi_accessible")
         right.plot(g["phi_accessible"], g["n_pairs"], "o-", label=label)
-    left.set_xlabel(axis_label("c_star_r_h"))
-    left.set_ylabel(axis_label("accessible_volume_rel"))
-    right.set_xlabel(axis_label("phi_accessible"))
-    right.set_ylabel(axis_label("n_pairs"))
+    left.set_xlabel(axis_label("c_star_r_h", units=result.units))
+    left.set_ylabel(axis_label("accessible_volume_rel", units=result.units))
+    right.set_xlabel(axis_label("phi_accessible", units=result.units))
+    right.set_ylabel(axis_label("n_pairs", units=result.units))
     right.legend(fontsize=7)

@@ -28,6 +28,6 @@ def diameters(result, refs, fig):
         if lo_hi:
             ax.errorbar([F_TEXT], [sum(lo_hi) / 2], yerr=[[(lo_hi[1] - lo_hi[0]) / 2]], color="tab:red",
                         capsize=5, lw=2)
-    ax.set_xlabel(axis_label("force_nN"))
+    ax.set_xlabel(axis_label("force_nN", units=result.units))
     ax.set_ylabel("diameter (µm)")
     ax.legend(fontsize=8)

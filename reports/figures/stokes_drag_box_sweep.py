@@ -81,8 +81,8 @@ def boundary_effect(result, refs, fig):
     if xs:
         ax.plot(xs, [effect[k] for k in effect if k in table2], "ks", mfc="none", ms=8, label="paper, Table 2")
     ax.axhline(0, color="black", lw=0.8)
-    ax.set_xlabel(axis_label("R_over_L"))
-    ax.set_ylabel(axis_label("boundary_effect_pct"))
+    ax.set_xlabel(axis_label("R_over_L", units=result.units))
+    ax.set_ylabel(axis_label("boundary_effect_pct", units=result.units))
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
 
 
@@ -116,8 +116,8 @@ def velocity(result, refs, fig):
         ax.plot(t, v, label=settings(a, [k for k in ("box_um", "sphere_radius_um") if k in varying(result)],
                                      pretty=True) or None)
     ax.axhline(refs.value("text.v_inf_mm_s"), color="black", ls="--", lw=1, label="v_inf (Section 5.2.2)")
-    ax.set_xlabel(axis_label("t_us"))
-    ax.set_ylabel(axis_label("v_mm_s"))
+    ax.set_xlabel(axis_label("t_us", units=result.units))
+    ax.set_ylabel(axis_label("v_mm_s", units=result.units))
     ax.legend(fontsize=7)
 
 
@@ -149,7 +149,7 @@ def accuracy_cost(result, refs, fig):
                    label=f"tolerance {number(100 * min(tolerances))}% (the grid and step checks)")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel(axis_label("wall_s"))
+    ax.set_xlabel(axis_label("wall_s", units=result.units))
     ax.set_ylabel("|v_term / v_term(grid 1 µm, dt 0.05 µs) - 1| (%)")
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))
 

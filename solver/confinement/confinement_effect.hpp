@@ -31,7 +31,8 @@ class ConfinementEffect final : public Effect {
   ConfinementEffect(std::size_t dp_set, std::size_t cell_set, const Mesh& relaxed, int cells,
                     const ConfinementParams& params);
 
-  std::string_view name() const override { return "confinement"; }
+  static constexpr std::string_view kName = "confinement";
+  std::string_view name() const override { return kName; }
   // Inner: in parallel over cells (their DPs and nodes are disjoint); outer: serial.
   void add_forces(World& world) override;
   // dt < 2 sqrt(m / (2 z k)) (Gershgorin, as for the DP pairs): k = -dF*/dd at the contact

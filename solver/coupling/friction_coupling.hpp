@@ -25,7 +25,8 @@ class FrictionCoupling final : public Effect {
   // Couples world.points[set] with friction gamma_fg_us, exchanged explicitly or implicitly.
   void couple(std::size_t set, double gamma_fg_us, bool implicit = false);
 
-  std::string_view name() const override { return "coupling"; }
+  static constexpr std::string_view kName = "coupling";
+  std::string_view name() const override { return kName; }
   void add_forces(World& w) override;
   // An explicit friction step relaxes v - u by gamma dt / m per step; it stays
   // monotone (no overshoot) for gamma dt / m < 1, the bound used here, for every

@@ -14,7 +14,8 @@ namespace cytosol {
 class FluidEffect final : public Effect {
  public:
   explicit FluidEffect(std::unique_ptr<Fluid> fluid) : fluid_(std::move(fluid)) {}
-  std::string_view name() const override { return "fluid"; }
+  static constexpr std::string_view kName = "fluid";
+  std::string_view name() const override { return kName; }
   void advance(World&) override { fluid_->step(); }
   std::string health(const World&) const override { return fluid_->health(); }
   std::string likely_cause(const World&) const override {

@@ -19,7 +19,8 @@ class MembraneEffect final : public Effect {
  public:
   MembraneEffect(MembraneModel model, std::size_t set_index, int cells);
 
-  std::string_view name() const override { return "membrane"; }
+  static constexpr std::string_view kName = "membrane";
+  std::string_view name() const override { return kName; }
   // All cells, in parallel over cells (OpenMP).
   void add_forces(World& world) override;
   // min(2 sqrt(m / k), 2 m / c) with the set's point mass m and the model's

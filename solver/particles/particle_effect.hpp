@@ -36,7 +36,8 @@ class ParticleEffect final : public Effect {
  public:
   ParticleEffect(std::size_t set_index, const ParticleParams& params);
 
-  std::string_view name() const override { return "particles"; }
+  static constexpr std::string_view kName = "particles";
+  std::string_view name() const override { return kName; }
   void add_forces(World& world) override;
   // min of the DPD friction and conservative stiffness bounds (Gershgorin, z_max = most
   // partners within the cutoff of any DP now, at least 1, m the DP mass):

@@ -32,6 +32,7 @@ std::vector<std::string> Scene::check_time_step() const {
         << b.dt_us << " us";
     throw std::invalid_argument(msg.str());
   }
+  time_step_checked_ = true;
   std::vector<std::string> warnings;
   for (const auto& e : effects_) {
     std::string w = e->warning(world);
@@ -71,6 +72,7 @@ void Scene::observe_with(SceneObserver* o) {
 }
 
 void Scene::step() {
+  if (!time_step_checked_ && !step_past_bound) check_time_step();
   // Each effect's share of the forces is kept only for a step the observer looks at.
   std::optional<ForceShares> shares;
   if (world.step + 1 >= observed_step_)

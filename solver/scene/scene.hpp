@@ -36,13 +36,17 @@ class Scene {
   E& add(std::unique_ptr<E> effect) {
     E& ref = *effect;
     effects_.push_back(std::move(effect));
+    time_step_checked_ = false;
     return ref;
   }
 
   // Refuses a time step at or past any effect's stability bound (the explicit bounds are
   // strict: at the bound an oscillation no longer decays), throwing std::invalid_argument
   // with the bound; logs and returns the effects' build-time warnings (Effect::warning).
+  // The first step after the last add() calls it: a scene does not step past a bound unless
+  // told to (a test of what the watchdog does there).
   std::vector<std::string> check_time_step() const;
+  bool step_past_bound = false;
   // The tightest stability bound over the effects (infinite when none has one) and its effect.
   struct TimeStepBound {
     double dt_us;
@@ -73,7 +77,7 @@ class Scene {
   }
   // Calls `o` after the steps it names (null: none); it must outlive the scene's run.
   void observe_with(SceneObserver* o);
-  // Wall time spent in each effect (plus "integrate"), seconds.
+  // Wall time spent in each effect (plus "integrate"), seconds, recorded by step().
   const std::map<std::string, double>& cost_by_effect_s() const { return cost_s_; }
   std::int64_t watch_every = 100;
 
@@ -83,6 +87,7 @@ class Scene {
   void integrate_drift();
   std::vector<std::unique_ptr<Effect>> effects_;
   std::map<std::string, double> cost_s_;
+  mutable bool time_step_checked_ = false;
   SceneObserver* observer_ = nullptr;
   std::int64_t observed_step_ = SceneObserver::kNever;  // the observer's next step, cached
 };

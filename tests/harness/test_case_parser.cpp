@@ -17,7 +17,7 @@ const References& refs() {
 json valid() {
   return json::parse(R"({
     "case": "demo", "title": "t", "source": "s", "protocol": "mirrored_couette",
-    "effects": ["fluid", "walls", "external"],
+    "effects": ["fluid", "layer_force"],
     "parameters": {"channel_height_um": 9},
     "sweep": {"dt_us": [0.05, 0.1]},
     "tiers": {"quick": {"sweep": {"dt_us": [0.05]}}, "full": {}},
@@ -129,8 +129,22 @@ TEST(CaseParser, RefusesEffectTheProtocolCannotBuild) {
 
 TEST(CaseParser, RefusesMissingRequiredEffect) {
   json d = valid();
-  d["effects"] = json::array({"fluid", "walls"});
-  expect_refused(d, {"effects", "external"});
+  d["effects"] = json::array({"fluid"});
+  expect_refused(d, {"effects", "layer_force"});
+}
+
+TEST(CaseParser, RefusesAnUnknownEffectNamingTheRegisteredOnes) {
+  json d = valid();
+  d["effects"].push_back("gravity");
+  expect_refused(d, {"effects", "gravity", "point_loads"});
+}
+
+TEST(CaseParser, RefusesARetiredEffectNameNamingItsSuccessor) {
+  json d = valid();
+  d["effects"] = json::array({"fluid", "external"});
+  expect_refused(d, {"effects", "layer_force", "point_loads"});
+  d["effects"] = json::array({"fluid", "walls", "layer_force"});
+  expect_refused(d, {"effects", "walls", "fluid"});
 }
 
 TEST(CaseParser, RefusesSweepThatIsNotAList) {

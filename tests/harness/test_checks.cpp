@@ -67,7 +67,7 @@ const References& refs() {
 json ordering_case() {
   return json::parse(R"({
     "case": "demo", "title": "t", "source": "s", "protocol": "mirrored_couette",
-    "effects": ["fluid", "walls", "external"], "tiers": {"quick": {}},
+    "effects": ["fluid", "layer_force"], "tiers": {"quick": {}},
     "checks": [{"measure": "viscosity_mPas", "along": "dt_us", "order": "increasing", "why": "w"}]
   })");
 }

@@ -104,7 +104,7 @@ def empty_channel_viscosity(tier="full"):
         points.append(point(params, {"viscosity_mPas": eta, "shear_rate_s": 70.0 / (1 + err),
                                      "viscosity_error_rel": err, "profile_error_rel": err, "tau": tau},
                             {"z_um": list(z), "u_mm_s": list(u * (1 - err)), "u_analytic_mm_s": list(u)},
-                            wall_s=wall, steps=steps, effects=("fluid", "walls", "external"), mlups=50.0))
+                            wall_s=wall, steps=steps, effects=("fluid", "layer_force"), mlups=50.0))
         if coll == "trt" and prec == "f64" and tier == "full":
             # as checks.cpp writes a check that covers several points: the case's `at`, not the point's
             checks.append(check("viscosity_mPas", eta, 1.2, rel=0.01, at={"collision": "trt", "precision": "f64"},
@@ -140,7 +140,7 @@ def stokes_drag_box_sweep(tier="full"):
                             {"terminal_velocity_mm_s": v_term, "boundary_effect_pct": 100 * (v_term / v_inf - 1)},
                             {"t_us": list(t), "v_mm_s": list(v_term * (1 - np.exp(-t / 500)))},
                             wall_s=box**3 * 1e-5 / grid**3 * 0.05 / dt, steps=round(box**2 * 1.2 * 0.05 / dt),
-                            effects=("fluid", "walls", "membrane", "coupling", "external")))
+                            effects=("fluid", "membrane", "coupling", "point_loads")))
         if (radius, grid, dt) == (3.0, 1.0, 0.05):
             checks.append(check("terminal_velocity_mm_s", v_term, ref(f"table2.v_term_mm_s.L{box}"), rel=0.03,
                                 at={"box_um": box, "sphere_radius_um": 3.0, "grid_um": 1.0, "dt_us": 0.05},
@@ -187,7 +187,7 @@ def parallel_plates(tier="full", case="parallel_plates", gammas=(0.0, 1.5, 3.0))
                 eta = ref(name) * 1.05
                 points.append(point({"phi": phi, "r_h_um": r_h, "gamma_dpd": gamma, "viscosity_mPas": 1.2,
                                      "shear_rate_s": 70.0}, {"viscosity_mPas": eta, "shear_rate_s": 68.0},
-                                    effects=("fluid", "walls", "particles", "coupling"), wall_s=30.0))
+                                    effects=("fluid", "particles", "coupling"), wall_s=30.0))
                 checks.append(check("viscosity_mPas", eta, ref(name), rel=0.1, unit="mPa s", reference_name=name,
                                     at={"phi": phi, "r_h_um": r_h, "gamma_dpd": gamma}))
     return result(case, tier, points, checks, source="Table A5, Figure 5")
@@ -204,7 +204,7 @@ def drag_in_suspension(tier="full"):
         eta = ref(name) * 0.97
         points.append(point({"phi": phi, "r_h_um": 0.5, "gamma_dpd": 3.0},
                             {"viscosity_mPas": eta, "shear_rate_s": 40.0},
-                            effects=("fluid", "walls", "membrane", "particles", "coupling", "external"), wall_s=100.0))
+                            effects=("fluid", "membrane", "particles", "coupling", "point_loads"), wall_s=100.0))
         checks.append(check("viscosity_mPas", eta, ref(name), rel=0.1, at={"phi": phi}, unit="mPa s",
                             reference_name=name))
     with_snapshots(points[-1], f"drag_in_suspension.{tier}.p2", {"seeded": 0.0, "end": 250.0},
@@ -221,7 +221,7 @@ def rbc_stretching(tier="full"):
         d_a, d_t = ref(f"{key}.d_a_um") * 1.01, ref(f"{key}.d_t_um") * 0.99
         converged = 1.0 if f < 0.15 else 0.0  # the largest forces stopped at max_steps, still moving
         points.append(point({"force_nN": f, "phi": 0.5}, {"d_a_um": d_a, "d_t_um": d_t, "stretch_converged": converged},
-                            effects=("fluid", "membrane", "particles", "coupling", "external"), wall_s=20.0))
+                            effects=("fluid", "membrane", "particles", "coupling", "point_loads"), wall_s=20.0))
     points[-1]["parameters"]["r_h_um"] = 0.2
     with_snapshots(points[-1], f"rbc_stretching.{tier}.p10", {"rest": 0.0, "stretched": 4000.0}, TWEEZERS_SHAPES)
     checks.append(check("d_a_um", points[-1]["measured"]["d_a_um"], bounds=[14.2, 14.25], at={"force_nN": 0.192},

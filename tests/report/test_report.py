@@ -141,6 +141,18 @@ class NamesTest(unittest.TestCase):
         self.assertEqual(names.axis_label("boundary_effect_pct"), "boundary effect (%)")
         self.assertEqual(names.axis_label("viscosity_error_rel"), "relative viscosity error")
 
+    def test_a_results_declared_units_come_before_the_suffix(self):
+        units = {"measures": {"coupling_gamma_pg_us": "nN s/m", "shear_rate_gap_s": "1/s", "n_pairs": ""},
+                 "parameters": {"k_visc": "nN us/um"}}
+        # The suffix alone reads a friction as a time and a rate as a time.
+        self.assertEqual(names.unit_of("coupling_gamma_pg_us"), "µs")
+        self.assertEqual(names.unit_of("coupling_gamma_pg_us", units), "nN s/m")
+        self.assertEqual(names.axis_label("shear_rate_gap_s", units=units), "shear rate gap (1/s)")
+        self.assertEqual(names.unit_of("k_visc", units), "nN µs/µm")
+        self.assertEqual(names.unit_of("n_pairs", units), "")
+        self.assertEqual(names.unit_of("coupling_gamma_pg_us_stderr", units), "nN s/m")
+        self.assertEqual(names.unit_of("z_um", units), "µm", "a key the result does not declare: its suffix")
+
     def test_difference_is_absolute_and_relative(self):
         self.assertEqual(names.difference(1.212, 1.2), "+0.012 (+1%)")
         self.assertEqual(names.difference(None, 1.2), "–")

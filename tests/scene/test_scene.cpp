@@ -76,8 +76,16 @@ std::string watchdog_message(Scene& s) {
   return {};
 }
 
+TEST(Scene, DoesNotStepPastAnEffectsBound) {
+  Scene s = one_point(1.0, 2.5);  // bound 2: the first step checks it
+  EXPECT_THROW(s.run(1), std::invalid_argument);
+  EXPECT_EQ(s.world.step, 0);
+  EXPECT_EQ(s.world.points[0].x[0], Vec3(1, 0, 0));
+}
+
 TEST(Scene, WatchdogNamesTheEffectAndTheStep) {
-  Scene s = one_point(1.0, 2.5);  // unstable: the amplitude grows
+  Scene s = one_point(1.0, 1.5);  // two springs: bound 2 sqrt(m / 2k) = 1.41 no single one has
+  s.add(std::make_unique<Spring>(1.0));
   const std::string m = watchdog_message(s);
   EXPECT_EQ(m.rfind("spring: amplitude", 0), 0u) << m;
   EXPECT_NE(m.find("at step"), std::string::npos) << m;

@@ -122,11 +122,11 @@ class ReleaseSeries(unittest.TestCase):
         for t in times:
             a = self.at(t, "cell0").point_data
             shares = [k for k in a if k.startswith("force_") and k != "force_nN"]
-            self.assertEqual(set(shares), {"force_membrane_nN", "force_coupling_nN", "force_external_nN"}, t)
+            self.assertEqual(set(shares), {"force_membrane_nN", "force_coupling_nN", "force_point_loads_nN"}, t)
             total = sum(a[k].astype(float) for k in shares)
             scale = np.abs(a["force_membrane_nN"]).max()
             self.assertLess(np.abs(total - a["force_nN"]).max(), 1e-5 * scale)
-            pull = a["force_external_nN"][:, 0]
+            pull = a["force_point_loads_nN"][:, 0]
             self.assertAlmostEqual(pull[pull > 0].sum(), F, places=5)
             self.assertAlmostEqual(pull[pull < 0].sum(), -F, places=5)
 

@@ -135,6 +135,7 @@ TEST(TimeStepBound, SeparatesABoundedMembraneFromOneTheWatchdogStops) {
   record("membrane at 0.9 x dt bound, kicked", ok);
   EXPECT_FALSE(ok.unstable) << ok.message;
   auto fast = kicked(3.0);
+  fast->step_past_bound = true;
   const Outcome stopped = run_guarded(*fast, 4000);
   record("membrane at 3 x dt bound, kicked", stopped);
   expect_clear_message(stopped, "membrane", "stability bound");
