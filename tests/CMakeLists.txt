@@ -18,6 +18,8 @@ cytosol_tests(confinement cytosol_confinement)
 cytosol_tests(coupling cytosol_coupling cytosol_membrane cytosol_mesh cytosol_units)
 cytosol_tests(scene cytosol_scene)
 cytosol_tests(harness cytosol_harness)
+# A new effect and a new protocol, registered by the test (kept apart: the registries grow).
+cytosol_tests(extending cytosol_harness)
 
 # Hard cases and nothing lost (issue 8), label `stability`: the kill-and-resume tests run
 # the cytosol program itself.
