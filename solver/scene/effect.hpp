@@ -1,6 +1,7 @@
 #pragma once
-// One physical effect of a scene (DESIGN.md, "Only the effects a scene calls for").
-// The step loop knows effects only through this interface; each owns its state.
+// One physical effect of a scene: a scene holds only the effects its case names. The step loop
+// knows effects only through this interface; each owns its state. docs/solver.md, "Adding an
+// effect", lists what a new one touches; tests/scene/test_scene.cpp's Spring is the model.
 #include <iosfwd>
 #include <limits>
 #include <string>
