@@ -76,7 +76,7 @@ def each_series(result, x, y):
     for p in result.points:
         s = p.get("series", {})
         if x in s and y in s:
-            out.append((settings(p.get("parameters", {}), shown, pretty=True), p, s[x], s[y]))
+            out.append((settings(p.get("parameters", {}), shown, pretty=True, units=result.units), p, s[x], s[y]))
     if not out:
         raise Skip(f"no point has the series {x} and {y}")
     return out
