@@ -18,70 +18,85 @@
 namespace cytosol::harness {
 namespace {
 
-PointOutcome run(const Params& p, Progress& progress) {
-  const double L = p.num("box_um"), r_h = p.num("r_h_um"), phi = p.num("phi");
+// One relaxed seeding: its overlap, its relaxation, its DPs and (in the RBC) those outside.
+struct Replication {
+  particles::Overlap overlap;
+  particles::RelaxResult relax;
+  std::size_t n = 0, leaks = 0;
+};
+
+// The point's seeding with this seed: in the cube (periodic, or walls on the y and z faces),
+// or, given the RBC, in the box inscribed in it and relaxed against its fixed membrane with the
+// inner repulsion of Table A4.
+Replication replicate(const Params& p, const Mesh& rbc, std::uint64_t seed) {
+  const double r_h = p.num("r_h_um"), phi = p.num("phi");
+  if (!rbc.nodes.empty()) {
+    const auto rep = confinement::overlap_replication(rbc, phi, cell_seeding_params(p), seed);
+    return {rep.overlap, rep.cell.relax, rep.cell.seeding.x.size(), rep.cell.leaks};
+  }
   Domain box;
-  box.length_um = Vec3::Constant(L);
+  box.length_um = Vec3::Constant(p.num("box_um"));
   const bool walls = p.str("boundaries") == "yz";
   box.periodic = {true, !walls, !walls};
   auto relax = particles::paper_relaxation(r_h);
   // "pair": the DP's own soft sphere on the centre-to-face distance, as an ESPResSo
   // constraint with the suspension's interaction would act; "mirror": walls.hpp.
   if (p.str("wall_model") == "pair") relax.wall = particles::SoftSphere::paper(r_h).params();
-  const int reps = p.integer("replications");
-  const auto seed0 = static_cast<std::uint64_t>(p.integer("seed"));
+  const auto rep = particles::run_replication(box, phi, relax, seed);
+  return {rep.overlap, rep.relax, rep.seeding.x.size(), 0};
+}
 
+// Table 3's measures over the replications: the closest pair of all, the most pairs of any.
+struct Replications {
   double d_min = std::numeric_limits<double>::infinity();
-  std::size_t n_pairs_max = 0, converged = 0, n = 0;
+  std::size_t n_pairs_max = 0, converged = 0, n = 0, leaks = 0;
   double iterations = 0;
   std::vector<double> d_min_each, n_pairs_each;
-  // The RBC column: seeded in the box inscribed in the 1002-node cell and relaxed
-  // against its (fixed) membrane with the inner repulsion of Table A4.
+
+  void add(const Replication& r) {
+    d_min = std::min(d_min, r.overlap.d_min_um);
+    n_pairs_max = std::max(n_pairs_max, r.overlap.n_pairs);
+    converged += r.relax.converged ? 1 : 0;
+    iterations += r.relax.iterations;
+    n = r.n;
+    leaks += r.leaks;
+    d_min_each.push_back(r.overlap.d_min_um);
+    n_pairs_each.push_back(static_cast<double>(r.overlap.n_pairs));
+  }
+};
+
+PointOutcome run(const Params& p, Progress& progress) {
   const bool in_rbc = p.str("boundaries") == "rbc";
   if (in_rbc != (p.has_effect("membrane") && p.has_effect("confinement")))
     throw BadInput("boundaries = rbc goes with the effects membrane and confinement, and only it");
   const Mesh rbc = in_rbc ? make_rbc(p.integer("rbc_nodes")) : Mesh{};
-  const auto cell_params = cell_seeding_params(p);
-  std::size_t leaks = 0;
+  const int reps = p.integer("replications");
+  const auto seed0 = static_cast<std::uint64_t>(p.integer("seed"));
+  Replications all;
   progress.begin(reps);
   for (int r = 0; r < reps; ++r) {
-    const auto seed = seed0 + static_cast<std::uint64_t>(r);
-    particles::Overlap overlap;
-    particles::RelaxResult result;
-    if (in_rbc) {
-      const auto rep = confinement::overlap_replication(rbc, phi, cell_params, seed);
-      overlap = rep.overlap, result = rep.cell.relax, n = rep.cell.seeding.x.size();
-      leaks += rep.cell.leaks;
-    } else {
-      const auto rep = particles::run_replication(box, phi, relax, seed);
-      overlap = rep.overlap, result = rep.relax, n = rep.seeding.x.size();
-    }
-    d_min = std::min(d_min, overlap.d_min_um);
-    n_pairs_max = std::max(n_pairs_max, overlap.n_pairs);
-    converged += result.converged ? 1 : 0;
-    iterations += result.iterations;
-    d_min_each.push_back(overlap.d_min_um);
-    n_pairs_each.push_back(static_cast<double>(overlap.n_pairs));
+    all.add(replicate(p, rbc, seed0 + static_cast<std::uint64_t>(r)));
     progress.update(r + 1);
   }
   PointOutcome out;
   out.cost.effects = p.effects();  // no scene: the relaxations
-  out.cost.steps = static_cast<std::int64_t>(iterations);
-  out.measured["d_min_um"] = d_min;
-  out.measured["n_pairs"] = static_cast<double>(n_pairs_max);
-  out.measured["n_particles"] = static_cast<double>(n);
-  out.measured["converged_fraction"] = static_cast<double>(converged) / reps;
-  out.measured["iterations_mean"] = iterations / reps;
-  out.measured["leaks"] = static_cast<double>(leaks);
+  out.cost.steps = static_cast<std::int64_t>(all.iterations);
+  out.measured["d_min_um"] = all.d_min;
+  out.measured["n_pairs"] = static_cast<double>(all.n_pairs_max);
+  out.measured["n_particles"] = static_cast<double>(all.n);
+  out.measured["converged_fraction"] = static_cast<double>(all.converged) / reps;
+  out.measured["iterations_mean"] = all.iterations / reps;
+  out.measured["leaks"] = static_cast<double>(all.leaks);
   if (in_rbc) {
+    const double r_h = p.num("r_h_um");
     const double v_cell = area_and_volume(rbc).volume_um3;
-    const double v_free =
-        confinement::accessible_volume_um3(rbc.nodes, rbc.triangles, cell_params.membrane.c_star_um,
-                                           confinement::accessible_grid_um(r_h));
+    const double v_free = confinement::accessible_volume_um3(
+        rbc.nodes, rbc.triangles, cell_seeding_params(p).membrane.c_star_um,
+        confinement::accessible_grid_um(r_h));
     out.measured["accessible_volume_rel"] = v_free / v_cell;
-    out.measured["phi_accessible"] = static_cast<double>(n) * ball_volume(r_h) / v_free;
+    out.measured["phi_accessible"] = static_cast<double>(all.n) * ball_volume(r_h) / v_free;
   }
-  out.series = {{"d_min_um", d_min_each}, {"n_pairs", n_pairs_each}};
+  out.series = {{"d_min_um", all.d_min_each}, {"n_pairs", all.n_pairs_each}};
   return out;
 }
 
