@@ -40,13 +40,27 @@ std::string get_string(const json& obj, const std::string& key, const std::strin
   return obj[key].get<std::string>();
 }
 
+}  // namespace
+
+std::string unknown_parameter(const ProtocolSpec& p, const std::string& key) {
+  std::string what = "unknown parameter of protocol " + p.name;
+  const auto fg = key.find("_fg");
+  if (fg == std::string::npos) return what;
+  const std::string renamed = std::string(key).replace(fg, 3, "_pg");
+  if (find_key(p.parameters, renamed))
+    what += "; the mass unit 1e-15 kg is a picogram: the key is now " + renamed;
+  return what;
+}
+
+namespace {
+
 // A parameter object: every key known to the protocol and of the right type and range.
 void check_parameters(const json& obj, const ProtocolSpec& p, const std::string& path,
                       const std::string& prefix) {
   if (!obj.is_object()) fail(path, prefix, "expected an object of parameters");
   for (const auto& [k, v] : obj.items()) {
     const KeySpec* spec = find_key(p.parameters, k);
-    if (!spec) fail(path, prefix + "." + k, "unknown parameter of protocol " + p.name);
+    if (!spec) fail(path, prefix + "." + k, unknown_parameter(p, k));
     spec->validate(v, path + ": " + prefix + "." + k);
   }
 }
@@ -56,7 +70,7 @@ void check_sweep(const json& obj, const ProtocolSpec& p, const std::string& path
   if (!obj.is_object()) fail(path, prefix, "expected an object: parameter -> list of values");
   for (const auto& [k, v] : obj.items()) {
     const KeySpec* spec = find_key(p.parameters, k);
-    if (!spec) fail(path, prefix + "." + k, "unknown parameter of protocol " + p.name);
+    if (!spec) fail(path, prefix + "." + k, unknown_parameter(p, k));
     if (!v.is_array() || v.empty()) fail(path, prefix + "." + k, "expected a non-empty list");
     for (std::size_t i = 0; i < v.size(); ++i)
       spec->validate(v[i], path + ": " + prefix + "." + k + "[" + std::to_string(i) + "]");
@@ -329,7 +343,7 @@ std::vector<json> resolve_points(const Case& c, const std::string& tier, const j
       for (const auto& [k, v] : e.items()) p[k] = v;
       for (const auto& [k, v] : overrides.items()) {
         if (!find_key(c.protocol->parameters, k))
-          fail("--set", k, "unknown parameter of protocol " + c.protocol->name);
+          fail("--set", k, unknown_parameter(*c.protocol, k));
         p[k] = v;
       }
       for (const auto& s : c.protocol->parameters) {

@@ -53,6 +53,10 @@ Case parse_case(const json& doc, const std::string& path, const References& refs
 // sweep, then `overrides`) and validated.
 std::vector<json> resolve_points(const Case& c, const std::string& tier, const json& overrides);
 
+// "unknown parameter of protocol P", and for a key in the retired `_fg` spelling the key that
+// replaced it (the mass unit 1e-15 kg is a picogram).
+std::string unknown_parameter(const ProtocolSpec& p, const std::string& key);
+
 // True when every key of `at` has the same value in `point`.
 bool point_matches(const json& point, const json& at);
 

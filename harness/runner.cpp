@@ -97,7 +97,7 @@ std::vector<json> only_matching(std::vector<json> points, const Case& c, const R
                     "that it does not replace the whole tier's");
   for (const auto& [k, v] : o.only.items())
     if (!find_key(c.protocol->parameters, k))
-      throw CaseError("--only " + k + ": unknown parameter of protocol " + c.protocol->name);
+      throw CaseError("--only " + k + ": " + unknown_parameter(*c.protocol, k));
   std::erase_if(points, [&](const json& p) { return !point_matches(p, o.only); });
   if (points.empty())
     throw CaseError(c.path + ": no point of tier " + o.tier + " matches --only " + o.only.dump());

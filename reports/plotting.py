@@ -103,8 +103,8 @@ def release_times(ax, frame, knob, scale=1.0):
 
 def rule_friction(ax, frame):
     """A dotted vertical line at the IB-DC friction per node the group's rule gives the result's mesh, as the solver
-    computed it (coupling_gamma_rule_fg_us); nothing when the result predates that measure."""
-    if "coupling_gamma_rule_fg_us" not in frame.columns:
+    computed it (coupling_gamma_rule_pg_us); nothing when the result predates that measure."""
+    if "coupling_gamma_rule_pg_us" not in frame.columns:
         return
-    for gamma in sorted({round(g, 3) for g in frame["coupling_gamma_rule_fg_us"].dropna()}):
+    for gamma in sorted({round(g, 3) for g in frame["coupling_gamma_rule_pg_us"].dropna()}):
         ax.axvline(gamma, ls=":", lw=1, color="grey", label=f"the group's rule, {gamma:g} nN s/m")

@@ -18,20 +18,23 @@ std::vector<KeySpec> membrane_parameters(const MembraneParams& d, const std::str
       number("k_al", "nN/um", d.k_al, "local area" + from, 0, 1e6),
       number("k_ag", "nN/um", d.k_ag, "global area" + from, 0, 1e6),
       number("k_v", "nN/um^2", d.k_v, "volume" + from, 0, 1e6),
-      number("k_visc", "nN us/um", 0.0, "membrane viscosity on each edge (beyond the paper)", 0, 1e6),
+      number("k_visc", "nN us/um", 0.0, "membrane viscosity on each edge (beyond the paper)", 0,
+             1e6),
       choice("local_area", {"oif", "gradient", "hybrid"}, "oif",
              "local-area force: oif, ESPResSo's centroid form (the paper's); gradient, -grad of "
              "(k_al / 4)(A - A0)^2 / A0, Fedosov's local-area energy, equal to oif near rest; "
              "hybrid, oif on dilated triangles and gradient on compressed ones (both beyond the "
              "paper; solver/membrane/membrane_params.hpp)"),
-      positive("node_mass_fg", "fg", 1.0, "mass of each mesh node", 1e6),
-      number("strain_limit", "", 3.0,
-             "watchdog, no physics: the run stops once an edge is stretched beyond this ratio of its "
-             "relaxed length or compressed below its inverse",
-             1.0, 1e3),
+      positive("node_mass_pg", "pg", 1.0, "mass of each mesh node", 1e6),
+      number(
+          "strain_limit", "", 3.0,
+          "watchdog, no physics: the run stops once an edge is stretched beyond this ratio of its "
+          "relaxed length or compressed below its inverse",
+          1.0, 1e3),
       choice("coupling_rule", {"busik2018", "fixed"}, "busik2018",
-             "IB-DC friction: the group's rule for meshes, or coupling_fg_us"),
-      positive("coupling_fg_us", "nN s/m", 1.0, "IB-DC friction per node when the rule is fixed", 1e6),
+             "IB-DC friction: the group's rule for meshes, or coupling_pg_us"),
+      positive("coupling_pg_us", "nN s/m", 1.0, "IB-DC friction per node when the rule is fixed",
+               1e6),
   };
 }
 
@@ -109,16 +112,16 @@ Cell add_cell(Scene& scene, const Params& p, const Mesh& mesh, const Vec3& centr
   c.set = scene.world.points.size();
   c.nodes = mesh.nodes.size();
   const Vec3 centres[] = {centre_um};
-  scene.world.points.push_back(make_cell_points(mesh, centres, "cell", p.num("node_mass_fg")));
+  scene.world.points.push_back(make_cell_points(mesh, centres, "cell", p.num("node_mass_pg")));
   scene.add(std::make_unique<MembraneEffect>(MembraneModel(mesh, mp), c.set, 1)).strain_limit =
       p.num("strain_limit");
   const AreaVolume av = area_and_volume(mesh);
   c.area_um2 = av.area_um2;
   c.volume_um3 = av.volume_um3;
   c.mean_edge_um = mean_edge_length(mesh);
-  const double rho = p.num("density_fg_um3"), nu = p.num("viscosity_mPas") / rho;
+  const double rho = p.num("density_pg_um3"), nu = p.num("viscosity_mPas") / rho;
   c.gamma_rule = busik2018_gamma(static_cast<int>(mesh.nodes.size()), c.area_um2, nu, rho);
-  c.gamma = p.str("coupling_rule") == "busik2018" ? c.gamma_rule : p.num("coupling_fg_us");
+  c.gamma = p.str("coupling_rule") == "busik2018" ? c.gamma_rule : p.num("coupling_pg_us");
   return c;
 }
 

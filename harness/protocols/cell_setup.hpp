@@ -25,8 +25,8 @@ Mesh rbc_mesh(const Params& p);
 struct Cell {
   std::size_t set;
   std::size_t nodes;
-  double gamma;       // IB-DC friction per node, fg/us
-  double gamma_rule;  // what the group's rule gives this mesh in this fluid, fg/us
+  double gamma;       // IB-DC friction per node, pg/us
+  double gamma_rule;  // what the group's rule gives this mesh in this fluid, pg/us
   double mean_edge_um;
   double area_um2;
   double volume_um3;

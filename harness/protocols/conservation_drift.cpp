@@ -19,18 +19,18 @@ namespace cytosol::harness {
 namespace {
 
 struct Totals {
-  double mass_fg, area_um2, volume_um3;
-  Vec3 momentum_fg_um_us;
+  double mass_pg, area_um2, volume_um3;
+  Vec3 momentum_pg_um_us;
 };
 
 Totals totals(const Fluid& fluid, const LatticeUnits& u, const PointSet& nodes,
               const Mesh& mesh) {
-  const double m_node = nodes.mass_fg;
-  Totals t{fluid.total_mass() * u.mass_fg(), 0, 0, Vec3::Zero()};
+  const double m_node = nodes.mass_pg;
+  Totals t{fluid.total_mass() * u.mass_pg(), 0, 0, Vec3::Zero()};
   for (int k = 0; k < 3; ++k)
-    t.momentum_fg_um_us[k] = u.mass_fg() * u.velocity_from_lattice(fluid.total_momentum()[k]);
-  for (const Vec3& v : nodes.v) t.momentum_fg_um_us += m_node * v;
-  t.mass_fg += m_node * static_cast<double>(nodes.size());
+    t.momentum_pg_um_us[k] = u.mass_pg() * u.velocity_from_lattice(fluid.total_momentum()[k]);
+  for (const Vec3& v : nodes.v) t.momentum_pg_um_us += m_node * v;
+  t.mass_pg += m_node * static_cast<double>(nodes.size());
   const AreaVolume av = area_and_volume(nodes.x, mesh.triangles);
   t.area_um2 = av.area_um2, t.volume_um3 = av.volume_um3;
   return t;
@@ -56,15 +56,15 @@ PointOutcome run(const Params& p, Progress& progress) {
   for (auto& v : nodes.v) v = Vec3(p.num("launch_velocity_mm_s") * 1e-3, 0, 0);
 
   const Totals t0 = totals(fluid, fs.units, nodes, mesh);
-  const double p0 = t0.momentum_fg_um_us.norm();
+  const double p0 = t0.momentum_pg_um_us.norm();
   json series = {{"step", json::array()}, {"mass_rel", json::array()}, {"momentum_rel", json::array()},
                  {"area_rel", json::array()}, {"volume_rel", json::array()}};
   // Relative to the start for mass and momentum, to the mesh at rest for area and volume.
   auto sample = [&] {
     const Totals t = totals(fluid, fs.units, nodes, mesh);
     series["step"].push_back(scene.world.step);
-    series["mass_rel"].push_back((t.mass_fg - t0.mass_fg) / t0.mass_fg);
-    series["momentum_rel"].push_back((t.momentum_fg_um_us - t0.momentum_fg_um_us).norm() / p0);
+    series["mass_rel"].push_back((t.mass_pg - t0.mass_pg) / t0.mass_pg);
+    series["momentum_rel"].push_back((t.momentum_pg_um_us - t0.momentum_pg_um_us).norm() / p0);
     series["area_rel"].push_back((t.area_um2 - cell.area_um2) / cell.area_um2);
     series["volume_rel"].push_back((t.volume_um3 - cell.volume_um3) / cell.volume_um3);
   };
@@ -94,8 +94,8 @@ PointOutcome run(const Params& p, Progress& progress) {
     out.measured[std::string(q) + "_drift_rel"] = max_abs(s);
     out.measured[std::string(q) + "_end_rel"] = s.back();
   }
-  out.measured["initial_momentum_fg_um_us"] = p0;
-  out.measured["coupling_gamma_fg_us"] = cell.gamma;
+  out.measured["initial_momentum_pg_um_us"] = p0;
+  out.measured["coupling_gamma_pg_us"] = cell.gamma;
   out.series = series;
   return out;
 }
@@ -125,8 +125,8 @@ ProtocolSpec conservation_drift_protocol() {
       {"momentum_end_rel", "", "|P - P0| / |P0| at the end"},
       {"area_end_rel", "", "(A - A_rest) / A_rest at the end"},
       {"volume_end_rel", "", "(V - V_rest) / V_rest at the end"},
-      {"initial_momentum_fg_um_us", "fg um/us", "|P0|: the launched cell's momentum"},
-      {"coupling_gamma_fg_us", "nN s/m", "IB-DC friction per node used"},
+      {"initial_momentum_pg_um_us", "pg um/us", "|P0|: the launched cell's momentum"},
+      {"coupling_gamma_pg_us", "nN s/m", "IB-DC friction per node used"},
   };
   s.run = run;
   return s;

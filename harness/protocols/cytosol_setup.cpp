@@ -47,7 +47,7 @@ confinement::CellSeedParams cell_seeding_params(const Params& p) {
 std::vector<KeySpec> cytosol_parameters() {
   // No DPs unless the case asks; when it does, Table 7's first row (phi 0.5, r_h 0.2,
   // gamma_dpd 2.5) and the default DP-fluid friction, which the fluid's nodes can take at
-  // the paper's dt: 15 DPs per node at phi 0.5 load a node with 15 x 0.5 fg/us
+  // the paper's dt: 15 DPs per node at phi 0.5 load a node with 15 x 0.5 pg/us
   // (fluid_side_bound.hpp).
   auto specs = dp_parameters({.phi = 0.0, .r_h_um = 0.2, .gamma_dpd = 2.5});
   specs.push_back(c_star_parameter());

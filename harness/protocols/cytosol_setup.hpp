@@ -38,7 +38,7 @@ particles::Seeding cell_seeding(const Params& p, const Mesh& mesh, particles::Ov
 
 struct Cytosol {
   std::size_t set;
-  double gamma;             // DP-fluid friction, fg/us
+  double gamma;             // DP-fluid friction, pg/us
   bool implicit;            // exchanged implicitly (dp_coupling_exchange)
   particles::Overlap seed;  // the relaxed seeding's closest pair and pairs closer than 2 r_h
   const confinement::ConfinementEffect* confinement;

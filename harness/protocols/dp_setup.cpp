@@ -17,10 +17,11 @@ std::vector<KeySpec> dp_parameters(const DpDefaults& d) {
              "DP-DP repulsion with DPD (Table A3)"),
       choice("conservative_without_dpd", {"hat", "soft_sphere", "none"}, "soft_sphere",
              "DP-DP repulsion when gamma_dpd = 0 (Figure 5: soft sphere)"),
-      positive("dp_mass_fg", "fg", 1.0, "DP mass", 1e6),
+      positive("dp_mass_pg", "pg", 1.0, "DP mass", 1e6),
       choice("dp_coupling_rule", {"stokes", "fixed"}, d.coupling_rule,
-             "DP-fluid friction: 6 pi eta r_h, or dp_coupling_fg_us"),
-      positive("dp_coupling_fg_us", "nN s/m", d.coupling_fg_us, "DP-fluid friction when the rule is fixed", 1e6),
+             "DP-fluid friction: 6 pi eta r_h, or dp_coupling_pg_us"),
+      positive("dp_coupling_pg_us", "nN s/m", d.coupling_pg_us,
+               "DP-fluid friction when the rule is fixed", 1e6),
       choice("dp_coupling_exchange", {"explicit", "implicit"}, "explicit",
              "DP-fluid friction exchanged explicitly (bounded by the DPs per node, "
              "solver/coupling/fluid_side_bound.hpp) or implicitly, stable at any friction"),
@@ -33,7 +34,7 @@ PointSet make_dp_set(const std::vector<Vec3>& x_um, const Params& p) {
   dps.name = "dps";
   dps.x = x_um;
   dps.resize(dps.x.size());
-  dps.mass_fg = p.num("dp_mass_fg");
+  dps.mass_pg = p.num("dp_mass_pg");
   return dps;
 }
 
@@ -80,7 +81,7 @@ particles::Seeding saved_or_seeded(const Params& p, double c_star_um,
 double dp_coupling_gamma(const Params& p) {
   return p.str("dp_coupling_rule") == "stokes"
              ? 6.0 * std::numbers::pi * p.num("viscosity_mPas") * p.num("r_h_um")
-             : p.num("dp_coupling_fg_us");
+             : p.num("dp_coupling_pg_us");
 }
 
 bool dp_coupling_implicit(const Params& p) { return p.str("dp_coupling_exchange") == "implicit"; }

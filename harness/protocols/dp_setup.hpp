@@ -22,11 +22,11 @@ struct DpDefaults {
   // take the 1002-node RBC's (the group's rule gives 0.485 nN s/m in 1.2 mPa s), so
   // every viscometer measures the cytosol the cells hold.
   std::string coupling_rule = "fixed";
-  double coupling_fg_us = 0.5;  // nN s/m
+  double coupling_pg_us = 0.5;  // nN s/m
 };
 
-// phi, r_h_um, gamma_dpd, conservative, conservative_without_dpd, dp_mass_fg,
-// dp_coupling_rule, dp_coupling_fg_us, dp_coupling_exchange, seed.
+// phi, r_h_um, gamma_dpd, conservative, conservative_without_dpd, dp_mass_pg,
+// dp_coupling_rule, dp_coupling_pg_us, dp_coupling_exchange, seed.
 std::vector<KeySpec> dp_parameters(const DpDefaults& defaults);
 
 // A point set "dps" at the seeded positions, at rest, with the case's DP mass.
@@ -46,7 +46,7 @@ KeySpec seeding_file_parameter();
 particles::Seeding saved_or_seeded(const Params& p, double c_star_um,
                                    const std::function<particles::Seeding()>& seed);
 
-// DP-fluid friction, fg/us: Stokes' 6 pi eta r_h, or the case's fixed value.
+// DP-fluid friction, pg/us: Stokes' 6 pi eta r_h, or the case's fixed value.
 double dp_coupling_gamma(const Params& p);
 // Whether that friction is exchanged implicitly (solver/coupling/implicit_friction.hpp).
 bool dp_coupling_implicit(const Params& p);

@@ -170,8 +170,8 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["phi_suspension"] = dps.phi;
   out.measured["relax_iterations"] = dps.relaxed.iterations;
   out.measured["relax_converged"] = dps.relaxed.converged ? 1.0 : 0.0;
-  out.measured["coupling_gamma_fg_us"] = d.sphere.gamma;
-  out.measured["dp_coupling_gamma_fg_us"] = dps.dp_gamma_fg_us;
+  out.measured["coupling_gamma_pg_us"] = d.sphere.gamma;
+  out.measured["dp_coupling_gamma_pg_us"] = dps.dp_gamma_pg_us;
   std::vector<double> s_um;
   for (int i = 0; i < bins; ++i) s_um.push_back((i + 0.5) * bin_um);
   for (double& n : density) n /= double(v.size());
@@ -250,8 +250,8 @@ ProtocolSpec drag_in_suspension_protocol() {
        "iterations of the seeding's relaxation (0: read from seeding_file)"},
       {"relax_converged", "",
        "1 when the relaxation reached force balance (0 for a seeding read from seeding_file)"},
-      {"coupling_gamma_fg_us", "nN s/m", "IB-DC friction per sphere node"},
-      {"dp_coupling_gamma_fg_us", "nN s/m", "DP-fluid friction"},
+      {"coupling_gamma_pg_us", "nN s/m", "IB-DC friction per sphere node"},
+      {"dp_coupling_gamma_pg_us", "nN s/m", "DP-fluid friction"},
   };
   s.run = run;
   s.snapshots = true;

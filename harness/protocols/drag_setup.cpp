@@ -120,8 +120,8 @@ SphereInSuspension add_suspension_around_sphere(Scene& scene, DraggedSphere& d, 
   scene.add(std::make_unique<particles::ParticleEffect>(s.dp_set, dp_particles(p)));
   s.confinement = &scene.add(
       std::make_unique<confinement::ConfinementEffect>(s.dp_set, d.sphere.set, d.mesh, 1, outer));
-  s.dp_gamma_fg_us = dp_coupling_gamma(p);
-  d.coupling->couple(s.dp_set, s.dp_gamma_fg_us, dp_coupling_implicit(p));
+  s.dp_gamma_pg_us = dp_coupling_gamma(p);
+  d.coupling->couple(s.dp_set, s.dp_gamma_pg_us, dp_coupling_implicit(p));
   const double R = p.num("sphere_radius_um");
   const double n = double(scene.world.points[s.dp_set].size()),
                outside_um3 = scene.world.domain.volume_um3() - ball_volume(R);

@@ -47,7 +47,7 @@ struct SphereInSuspension {
   std::size_t dp_set = 0;
   particles::RelaxResult relaxed;
   confinement::ConfinementEffect* confinement = nullptr;
-  double dp_gamma_fg_us = 0.0;
+  double dp_gamma_pg_us = 0.0;
   double phi = 0.0;  // DP volume over the box volume outside the sphere
   double n_per_um3 = 0.0;  // DPs per volume outside the sphere
 };

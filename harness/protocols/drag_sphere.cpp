@@ -31,14 +31,15 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["velocity_ratio"] = ratio;
   // This point's own fit of the series (a alone); the result's summary fits a and b over the sweep.
   out.measured["correction_a"] = fit_boundary_correction({R / L}, {ratio}).a;
-  out.measured["coupling_gamma_fg_us"] = d.sphere.gamma;
-  out.measured["coupling_gamma_rule_fg_us"] = d.sphere.gamma_rule;
+  out.measured["coupling_gamma_pg_us"] = d.sphere.gamma;
+  out.measured["coupling_gamma_rule_pg_us"] = d.sphere.gamma_rule;
   const double slip = d.v_term_um_us - d.u_term_um_us;
   out.measured["slip_mm_s"] = slip * 1e3;
   out.measured["coupling_force_share"] = coupling_force_share(d.sphere, slip, p.num("force_nN"));
   out.measured["mean_edge_um"] = d.sphere.mean_edge_um;
   out.measured["displacement_um"] = d.displacement_um;
-  out.measured["reynolds"] = p.num("density_fg_um3") * d.v_term_um_us * 2 * R / p.num("viscosity_mPas");
+  out.measured["reynolds"] =
+      p.num("density_pg_um3") * d.v_term_um_us * 2 * R / p.num("viscosity_mPas");
   out.measured["converged"] = d.steady.converged ? 1.0 : 0.0;
   out.measured["steady_change_rel"] = d.steady.change_rel;
   out.series = {{"t_us", d.t_us}, {"v_mm_s", d.v_mm_s}};
@@ -80,7 +81,7 @@ json summarize(const json& points) {
   // The rule's points share one set (their friction per node differs with the radius); a fixed
   // friction is its own.
   auto friction = [&](const json& p) {
-    return p.at("parameters").value("coupling_rule", "") == "fixed" ? knob(p, "coupling_fg_us")
+    return p.at("parameters").value("coupling_rule", "") == "fixed" ? knob(p, "coupling_pg_us")
                                                                     : 0.0;
   };
   struct Series {
@@ -116,7 +117,7 @@ json summarize(const json& points) {
     r["dt_us"] = std::get<1>(key);
     if (frictions.size() < 2) return;
     r["coupling_rule"] = std::get<2>(key) > 0.0 ? "fixed" : "busik2018";
-    if (std::get<2>(key) > 0.0) r["coupling_fg_us"] = std::get<2>(key);
+    if (std::get<2>(key) > 0.0) r["coupling_pg_us"] = std::get<2>(key);
   };
   if (by.size() > 1) {
     out["resolution"] = json::object();
@@ -155,8 +156,8 @@ ProtocolSpec drag_sphere_protocol() {
       {"correction_a", "",
        "a of v/v_inf = 1 - a R/L fitted to this point alone "
        "(harness/measure/boundary_correction.hpp)"},
-      {"coupling_gamma_fg_us", "nN s/m", "IB-DC friction per node used"},
-      {"coupling_gamma_rule_fg_us", "nN s/m",
+      {"coupling_gamma_pg_us", "nN s/m", "IB-DC friction per node used"},
+      {"coupling_gamma_rule_pg_us", "nN s/m",
        "IB-DC friction per node the group's rule gives this mesh "
        "(solver/coupling/friction_rules.hpp)"},
       {"slip_mm_s", "mm/s",

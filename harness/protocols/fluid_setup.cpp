@@ -13,7 +13,7 @@ std::vector<KeySpec> fluid_parameters() {
       positive("dt_us", "us", 0.05, "time step (Table A1: 0.05 us)", 10.0),
       positive("viscosity_mPas", "mPa s", 1.2, "dynamic viscosity of the fluid (Table A1: 1.2)",
                1e3),
-      positive("density_fg_um3", "fg/um^3", 1.0, "fluid density, 1 = 1000 kg/m^3 (Table A1)", 1e3),
+      positive("density_pg_um3", "pg/um^3", 1.0, "fluid density, 1 = 1000 kg/m^3 (Table A1)", 1e3),
       choice("collision", {"bgk", "trt"}, "trt", "collision operator"),
       positive("magic", "", 3.0 / 16.0, "TRT magic parameter; 3/16 puts bounce-back walls half-way",
                10.0),
@@ -32,7 +32,8 @@ std::vector<KeySpec> concat(std::vector<KeySpec> a, const std::vector<KeySpec>& 
 }
 
 FluidSetup fluid_setup(const Params& p, const Vec3& size_um, std::array<bool, 3> walls) {
-  FluidSetup s{LatticeUnits(p.num("grid_um"), p.num("dt_us"), p.num("density_fg_um3")), {}, size_um};
+  FluidSetup s{
+      LatticeUnits(p.num("grid_um"), p.num("dt_us"), p.num("density_pg_um3")), {}, size_um};
   for (int k = 0; k < 3; ++k) {
     const double cells = size_um[k] / s.units.agrid_um;
     if (std::abs(cells - std::round(cells)) > 1e-9 || std::round(cells) < 1) {

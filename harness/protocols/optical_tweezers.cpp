@@ -154,8 +154,8 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["stretch_change_rel"] = stretch.at("change_rel");
   out.measured["stretch_halfway_rel"] = stretch.at("halfway_rel");
   out.measured["stretch_ms"] = 1e-3 * scene.world.dt_us * stretch.at("steps").get<double>();
-  out.measured["coupling_gamma_fg_us"] = tw.cell.gamma;
-  out.measured["coupling_gamma_rule_fg_us"] = tw.cell.gamma_rule;
+  out.measured["coupling_gamma_pg_us"] = tw.cell.gamma;
+  out.measured["coupling_gamma_rule_pg_us"] = tw.cell.gamma_rule;
   out.measured["loaded_nodes_per_end"] = double(loaded_per_end);
   if (tw.dps) {
     out.measured["n_dps"] = double(scene.world.points[tw.dps->set].size());
@@ -165,7 +165,7 @@ PointOutcome run(const Params& p, Progress& progress) {
     out.measured["phi_accessible_rest"] =
         phi_accessible(p, tw.mesh.nodes, tw, scene.world.points[tw.dps->set].size());
     out.measured["phi_accessible_stretched"] = stretch.at("phi_accessible");
-    out.measured["dp_coupling_gamma_fg_us"] = tw.dps->gamma;
+    out.measured["dp_coupling_gamma_pg_us"] = tw.dps->gamma;
     out.measured["leaks_stretched"] = stretch.at("leaks");
     out.measured["hole_stretched_um"] = stretch.at("hole_um");
     out.measured["hole_stretched_over_c_star"] =
@@ -214,8 +214,8 @@ ProtocolSpec optical_tweezers_protocol() {
       {"stretch_change_rel", "", "relative change of d_a over the last probe"},
       {"stretch_halfway_rel", "", "relative change of d_a since half the stretch"},
       {"stretch_ms", "ms", "time under the load until the stretch stopped"},
-      {"coupling_gamma_fg_us", "nN s/m", "IB-DC friction per node"},
-      {"coupling_gamma_rule_fg_us", "nN s/m",
+      {"coupling_gamma_pg_us", "nN s/m", "IB-DC friction per node"},
+      {"coupling_gamma_rule_pg_us", "nN s/m",
        "IB-DC friction per node the group's rule gives this mesh "
        "(solver/coupling/friction_rules.hpp)"},
       {"loaded_nodes_per_end", "", "nodes sharing each end's force"},
@@ -227,7 +227,7 @@ ProtocolSpec optical_tweezers_protocol() {
        "the DPs' volume over the relaxed cell's volume their centres reach farther than c* "
        "from every node (phi_overlap's phi_accessible)"},
       {"phi_accessible_stretched", "", "the same in the cell at the end of the stretch"},
-      {"dp_coupling_gamma_fg_us", "nN s/m", "DP-fluid friction"},
+      {"dp_coupling_gamma_pg_us", "nN s/m", "DP-fluid friction"},
       {"leaks_stretched", "", "DPs outside the cell at the end of the stretch"},
       {"leaks_released", "", "DPs outside the cell at the end of the release"},
       {"hole_stretched_um", "um",

@@ -120,7 +120,7 @@ PointOutcome run(const Params& p, Progress& progress) {
   out.measured["n_particles"] = double(scene.world.points[0].size());
   out.measured["n_fixed"] = double(n_fixed);
   out.measured["n_forced"] = double(forced.size());
-  out.measured["coupling_gamma_fg_us"] = gamma_c;
+  out.measured["coupling_gamma_pg_us"] = gamma_c;
   out.series = {{"z_um", z_um}, {"u_mm_s", u_mm_s}, {"u_mid_mm_s", u_mid_mm_s}};
   return out;
 }
@@ -155,17 +155,23 @@ ProtocolSpec parallel_plates_protocol() {
       });
   s.required_effects = {"fluid", "walls", "particles", "coupling", "external"};
   s.measures = {
-      {"viscosity_mPas", "mPa s", "sigma / (2 slope), slope of the bulk profile between the wall and forced layers, time-averaged"},
+      {"viscosity_mPas", "mPa s",
+       "sigma / (2 slope), slope of the bulk profile between the wall and forced layers, "
+       "time-averaged"},
       {"shear_rate_s", "1/s", "that bulk slope"},
-      {"viscosity_drift_rel", "", "viscosity of the averaging window's second half minus its first half's, over the viscosity: the window is past the start-up when near 0"},
-      {"bulk_strain", "", "the bulk's shear strain over the whole run (shear rate times warmup and averaging time)"},
+      {"viscosity_drift_rel", "",
+       "viscosity of the averaging window's second half minus its first half's, over the "
+       "viscosity: the window is past the start-up when near 0"},
+      {"bulk_strain", "",
+       "the bulk's shear strain over the whole run (shear rate times warmup and averaging time)"},
       {"relative_viscosity", "", "viscosity over the fluid's"},
-      {"viscosity_uh_mPas", "mPa s", "sigma (h - t/4) / (2 u_mid), the paper's u / h with the fixed layers inside h"},
+      {"viscosity_uh_mPas", "mPa s",
+       "sigma (h - t/4) / (2 u_mid), the paper's u / h with the fixed layers inside h"},
       {"shear_rate_uh_s", "1/s", "u_mid / h"},
       {"n_particles", "", "DPs in the channel"},
       {"n_fixed", "", "DPs held fixed at the walls"},
       {"n_forced", "", "DPs carrying the applied force"},
-      {"coupling_gamma_fg_us", "nN s/m", "DP-fluid friction used"},
+      {"coupling_gamma_pg_us", "nN s/m", "DP-fluid friction used"},
   };
   s.run = run;
   return s;

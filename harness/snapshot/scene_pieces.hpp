@@ -1,7 +1,7 @@
 #pragma once
 // The state of a scene as VTK data, one piece per thing a modeller looks at: each cell's
 // membrane (surface and edges), the DPs, the fluid. Simulation units throughout (um, us,
-// nN, fg); array names carry them.
+// nN, pg); array names carry them.
 #include <optional>
 
 #include "harness/snapshot/vtk_xml.hpp"
@@ -33,7 +33,7 @@ struct FluidView {
   enum class Kind { none, box, slab } kind = Kind::box;
   int axis = 2;
 };
-// Point data velocity_um_us and density_fg_um3 on the lattice's nodes (at (i + 1/2) agrid).
+// Point data velocity_um_us and density_pg_um3 on the lattice's nodes (at (i + 1/2) agrid).
 vtk::ImageData fluid_image(const Fluid& fluid, const LatticeUnits& units, FluidView view);
 
 }  // namespace cytosol::harness

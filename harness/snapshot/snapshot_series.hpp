@@ -37,7 +37,7 @@ class SnapshotSeries final : public SceneObserver {
   SnapshotSeries(std::string base, SnapshotRequest request)
       : base_(std::move(base)), request_(request) {}
   // Watches `scene` from now on (its first snapshot, when asked); `units` turn the lattice's
-  // fields into um/us and fg/um^3. The series must outlive the scene's runs.
+  // fields into um/us and pg/um^3. The series must outlive the scene's runs.
   void watch(Scene& scene, const LatticeUnits& units);
   // A moment of the protocol (the end of the stretch): a snapshot now when asked, named in
   // moments() with its time.

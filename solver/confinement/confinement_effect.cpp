@@ -109,7 +109,7 @@ double ConfinementEffect::dt_bound_us(const World& world) const {
   for (const auto* counts : {&per_dp, &per_node})
     if (!counts->empty()) z = std::max(z, *std::max_element(counts->begin(), counts->end()));
   const double k = force_.stiffness_nN_per_um(particles::contact_distance_um(params_.c_star_um));
-  const double m = std::min(s.dps.mass_fg, s.cells.mass_fg);
+  const double m = std::min(s.dps.mass_pg, s.cells.mass_pg);
   double bound = k > 0.0 ? 2.0 * std::sqrt(m / (2.0 * static_cast<double>(z) * k))
                          : std::numeric_limits<double>::infinity();
   if (dissipation_.active())

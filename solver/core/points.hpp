@@ -1,7 +1,7 @@
 #pragma once
 // A set of massive points moved by the velocity-Verlet integrator of the scene:
 // membrane nodes of one or more cells, or a suspension of dissipative particles.
-// Simulation units throughout: um, um/us, nN, fg.
+// Simulation units throughout: um, um/us, nN, pg.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -16,7 +16,7 @@ struct PointSet {
   std::vector<Vec3> x;  // position, um
   std::vector<Vec3> v;  // velocity, um/us
   std::vector<Vec3> f;  // force of the current step, nN
-  double mass_fg = 1.0;
+  double mass_pg = 1.0;
   // Points held in place (the stationary wall layers of Section 5.2.1); empty means none.
   std::vector<std::uint8_t> fixed;
 

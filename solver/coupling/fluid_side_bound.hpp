@@ -16,11 +16,11 @@ namespace cytosol {
 
 struct FrictionSet {
   const PointSet* points;
-  double gamma_fg_us;
+  double gamma_pg_us;
 };
 
-// The largest sum_i w_i gamma_i over the lattice's nodes, fg/us.
-double max_node_friction_fg_us(const Box& box, const Domain& domain, const LatticeUnits& units,
+// The largest sum_i w_i gamma_i over the lattice's nodes, pg/us.
+double max_node_friction_pg_us(const Box& box, const Domain& domain, const LatticeUnits& units,
                                std::span<const FrictionSet> sets);
 
 // dt < rho a^3 / max_node_friction, as the points' own bound m / gamma.

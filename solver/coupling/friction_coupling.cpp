@@ -7,8 +7,8 @@
 
 namespace cytosol {
 
-void FrictionCoupling::couple(std::size_t set, double gamma_fg_us, bool implicit) {
-  coupled_.push_back({set, gamma_fg_us, implicit});
+void FrictionCoupling::couple(std::size_t set, double gamma_pg_us, bool implicit) {
+  coupled_.push_back({set, gamma_pg_us, implicit});
   stencils_.resize(coupled_.size());
 }
 
@@ -41,8 +41,8 @@ void FrictionCoupling::add_forces(World& w) {
     gamma_.resize(c.implicit ? n : 0);
 #pragma omp parallel for schedule(static) if (n >= threaded_points)
     for (std::int64_t k = 0; k < static_cast<std::int64_t>(gamma_.size()); ++k)
-      gamma_[at.point(k)] = implicit_gamma(c.gamma, w.dt_us, p.mass_fg, load_.heaviest(box_, at.stencil(k)),
-                                           units_.mass_fg());
+      gamma_[at.point(k)] = implicit_gamma(c.gamma, w.dt_us, p.mass_pg,
+                                           load_.heaviest(box_, at.stencil(k)), units_.mass_pg());
     fluid_.interpolate_velocity(at, u_lb_);
 #pragma omp parallel for schedule(static) if (n >= threaded_points)
     for (std::int64_t i = 0; i < n; ++i) {
@@ -59,7 +59,7 @@ double FrictionCoupling::dt_bound_us(const World& w) const {
   std::vector<FrictionSet> sets;
   for (const auto& c : coupled_) {
     if (c.implicit) continue;
-    bound = std::min(bound, w.points[c.set].mass_fg / c.gamma);
+    bound = std::min(bound, w.points[c.set].mass_pg / c.gamma);
     sets.push_back({&w.points[c.set], c.gamma});
   }
   return std::min(bound, fluid_side_dt_bound_us(Box(fluid_.params()), w.domain, units_, sets));

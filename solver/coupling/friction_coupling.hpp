@@ -3,7 +3,7 @@
 // point feels F = -gamma (v - u(x)), u interpolated trilinearly from the fluid
 // of the previous step; -F is spread back onto the same 8 nodes with the same
 // weights, so the momentum the points gain the fluid loses, exactly.
-// gamma is the bare friction (nN s/m = fg/us), as in ESPResSo's LB coupling. A set
+// gamma is the bare friction (nN s/m = pg/us), as in ESPResSo's LB coupling. A set
 // dense enough to overload the fluid's nodes exchanges it implicitly instead
 // (implicit_friction.hpp).
 #include <cstddef>
@@ -22,8 +22,8 @@ class FrictionCoupling final : public Effect {
  public:
   FrictionCoupling(Fluid& fluid, const LatticeUnits& units)
       : fluid_(fluid), units_(units), box_(fluid.params()) {}
-  // Couples world.points[set] with friction gamma_fg_us, exchanged explicitly or implicitly.
-  void couple(std::size_t set, double gamma_fg_us, bool implicit = false);
+  // Couples world.points[set] with friction gamma_pg_us, exchanged explicitly or implicitly.
+  void couple(std::size_t set, double gamma_pg_us, bool implicit = false);
 
   std::string_view name() const override { return "coupling"; }
   void add_forces(World& w) override;

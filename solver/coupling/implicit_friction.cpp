@@ -6,10 +6,10 @@ namespace cytosol {
 
 void NodeLoad::clear(const Box& box) { load_.assign(static_cast<std::size_t>(box.nodes()), 0.0); }
 
-void NodeLoad::add(const Box& box, const PointStencils& at, double gamma_fg_us, bool threads) {
+void NodeLoad::add(const Box& box, const PointStencils& at, double gamma_pg_us, bool threads) {
   at.for_each_by_slab(threads, [&](std::size_t k, std::size_t) {
     at.stencil(k).for_each_corner(
-        [&](int i, int j, int l, double w) { load_[box.node(i, j, l)] += w * gamma_fg_us; });
+        [&](int i, int j, int l, double w) { load_[box.node(i, j, l)] += w * gamma_pg_us; });
   });
 }
 

@@ -12,6 +12,6 @@ namespace cytosol {
 // Each copy is translated so that its node centroid sits at its centre (um);
 // velocities and forces zero.
 PointSet make_cell_points(const Mesh& mesh, std::span<const Vec3> centres_um, std::string name,
-                          double mass_fg = 1.0);
+                          double mass_pg = 1.0);
 
 }  // namespace cytosol

@@ -47,7 +47,7 @@ void MembraneEffect::add_forces(World& world) {
 }
 
 double MembraneEffect::dt_bound_us(const World& world) const {
-  return explicit_dt_bound_us(model_.stiffness(), points(world).mass_fg);
+  return explicit_dt_bound_us(model_.stiffness(), points(world).mass_pg);
 }
 
 // Where an edge lies, for a reader telling a cell's tip from its rim: its midpoint from the

@@ -67,10 +67,10 @@ StiffnessBound stiffness_bound(const MembraneReference& ref, const MembraneParam
           *std::max_element(damping.begin(), damping.end())};
 }
 
-double explicit_dt_bound_us(const StiffnessBound& bound, double mass_fg) {
+double explicit_dt_bound_us(const StiffnessBound& bound, double mass_pg) {
   double dt = std::numeric_limits<double>::infinity();
-  if (bound.stiffness_nN_um > 0.0) dt = 2.0 * std::sqrt(mass_fg / bound.stiffness_nN_um);
-  if (bound.damping_nN_us_um > 0.0) dt = std::min(dt, 2.0 * mass_fg / bound.damping_nN_us_um);
+  if (bound.stiffness_nN_um > 0.0) dt = 2.0 * std::sqrt(mass_pg / bound.stiffness_nN_um);
+  if (bound.damping_nN_us_um > 0.0) dt = std::min(dt, 2.0 * mass_pg / bound.damping_nN_us_um);
   return dt;
 }
 

@@ -32,6 +32,6 @@ struct StiffnessBound {
 StiffnessBound stiffness_bound(const MembraneReference& ref, const MembraneParams& p);
 
 // min(2 sqrt(m / k), 2 m / c); infinite when both vanish.
-double explicit_dt_bound_us(const StiffnessBound& bound, double mass_fg);
+double explicit_dt_bound_us(const StiffnessBound& bound, double mass_pg);
 
 }  // namespace cytosol

@@ -3,7 +3,7 @@
 //   F_1 = -gamma_par (r_hat . v_12) r_hat - gamma_perp (v_12 - (r_hat . v_12) r_hat),  F_2 = -F_1,
 // for d < c, with r_hat = (x_1 - x_2) / d and v_12 = v_1 - v_2. No random force.
 // The paper uses one gamma_dpd = gamma_par = gamma_perp; they stay separate here.
-// gamma in nN s/m (= fg/us in simulation units), v in um/us, F in nN.
+// gamma in nN s/m (= pg/us in simulation units), v in um/us, F in nN.
 #include <stdexcept>
 #include <string_view>
 

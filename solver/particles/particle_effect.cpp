@@ -71,7 +71,7 @@ double ParticleEffect::dt_bound_us(const World& world) const {
   const double cutoff = params_.pair.cutoff_um();
   const double z =
       std::max<double>(1.0, cutoff > 0.0 ? max_partners(world.domain, set.x, cutoff) : 0.0);
-  const double m = set.mass_fg;
+  const double m = set.mass_pg;
   double bound = std::numeric_limits<double>::infinity();
   const DpdParams& dpd = params_.pair.dpd.params();
   if (params_.pair.dpd.active()) bound = m / (std::max(dpd.gamma_par, dpd.gamma_perp) * z);

@@ -45,7 +45,7 @@ std::vector<std::string> Scene::check_time_step() const {
 void Scene::integrate_half_kick() {
   const double h = 0.5 * world.dt_us;
   for (auto& set : world.points) {
-    const double c = h / set.mass_fg;
+    const double c = h / set.mass_pg;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
 #pragma omp parallel for schedule(static) if (n >= kParallelFrom)
     for (std::ptrdiff_t i = 0; i < n; ++i)

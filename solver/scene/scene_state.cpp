@@ -16,7 +16,7 @@ constexpr const char* kMagic = "cytosol-scene v1";
 std::string set_line(const PointSet& s) {
   std::ostringstream h;
   h.precision(17);
-  h << "set " << s.name << ' ' << s.size() << ' ' << s.mass_fg;
+  h << "set " << s.name << ' ' << s.size() << ' ' << s.mass_pg;
   return h.str();
 }
 

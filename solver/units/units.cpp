@@ -16,15 +16,15 @@ void require_positive(double value, const char* what) {
 }  // namespace
 
 LatticeUnits::LatticeUnits(double agrid, double dt, double rho)
-    : agrid_um(agrid), dt_us(dt), rho_fg_um3(rho) {
+    : agrid_um(agrid), dt_us(dt), rho_pg_um3(rho) {
   require_positive(agrid_um, "grid_um");
   require_positive(dt_us, "dt_us");
-  require_positive(rho_fg_um3, "density_fg_um3");
+  require_positive(rho_pg_um3, "density_pg_um3");
 }
 
 double LatticeUnits::nu_lattice(double eta_mPas) const {
   require_positive(eta_mPas, "viscosity_mPas");
-  return (eta_mPas / rho_fg_um3) * dt_us / (agrid_um * agrid_um);
+  return (eta_mPas / rho_pg_um3) * dt_us / (agrid_um * agrid_um);
 }
 
 double LatticeUnits::tau(double eta_mPas) const {
@@ -39,7 +39,7 @@ double LatticeUnits::tau(double eta_mPas) const {
 }
 
 double LatticeUnits::viscosity_mPas(double tau) const {
-  return (tau - 0.5) / 3.0 * agrid_um * agrid_um / dt_us * rho_fg_um3;
+  return (tau - 0.5) / 3.0 * agrid_um * agrid_um / dt_us * rho_pg_um3;
 }
 
 }  // namespace cytosol

@@ -124,12 +124,12 @@ TEST_F(TwoCells, TimeStepBoundFollowsTheContactStiffness) {
   ConfinementEffect e = effect(inner_confinement(0.2));
   const double k = inner_confinement(0.2).force().stiffness_nN_per_um(0.36);  // at 0.9 c*
   const double bound = e.dt_bound_us(world);
-  // z contacts: 2 sqrt(m / (2 z k)) with m = 1 fg; z >= 1.
+  // z contacts: 2 sqrt(m / (2 z k)) with m = 1 pg; z >= 1.
   const double z = 2.0 / (bound * bound) / k;
   EXPECT_GE(z, 1.0 - 1e-9);
   EXPECT_NEAR(z, std::round(z), 1e-9);
   EXPECT_GT(bound, 0.05);  // the paper's dt
-  world.points[0].mass_fg = 0.25;
+  world.points[0].mass_pg = 0.25;
   EXPECT_NEAR(e.dt_bound_us(world), 0.5 * bound, 1e-12);
 }
 

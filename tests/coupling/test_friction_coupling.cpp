@@ -36,10 +36,10 @@ struct CoupledBox {
     fluid = &scene.add(std::make_unique<FluidEffect>(make_fluid(fp))).fluid();
     scene.add(std::make_unique<FrictionCoupling>(*fluid, units)).couple(0, gamma, implicit);
   }
-  // Physical momentum (fg um/us) of fluid plus points.
+  // Physical momentum (pg um/us) of fluid plus points.
   Vec3 momentum() const {
-    Vec3 P = fluid->total_momentum() * units.mass_fg() * units.agrid_um / units.dt_us;
-    for (const auto& v : scene.world.points[0].v) P += scene.world.points[0].mass_fg * v;
+    Vec3 P = fluid->total_momentum() * units.mass_pg() * units.agrid_um / units.dt_us;
+    for (const auto& v : scene.world.points[0].v) P += scene.world.points[0].mass_pg * v;
     return P;
   }
   double point_kinetic_energy() const {

@@ -120,7 +120,7 @@ TEST(BoundaryCorrection, TheDragSweepSummaryFitsEachFrictionApartAndKeepsTheRule
   auto add = [&](const char* rule, double gamma, double s, double x) {
     points.push_back(
         {{"parameters",
-          {{"grid_um", 1.0}, {"dt_us", 0.05}, {"coupling_rule", rule}, {"coupling_fg_us", gamma}}},
+          {{"grid_um", 1.0}, {"dt_us", 0.05}, {"coupling_rule", rule}, {"coupling_pg_us", gamma}}},
          {"measured", {{"R_over_L", x}, {"velocity_ratio", s * (1.0 - a * x)}}}});
   };
   for (double x : {0.03, 0.06}) add("busik2018", 1.0, 1.0, x), add("busik2018", 1.0, 1.0, 0.5 * x);
@@ -132,7 +132,7 @@ TEST(BoundaryCorrection, TheDragSweepSummaryFitsEachFrictionApartAndKeepsTheRule
   const auto& sets = summary.at("by_resolution");
   ASSERT_EQ(sets.size(), 2u);
   EXPECT_EQ(sets[1].at("coupling_rule").get<std::string>(), "fixed");
-  EXPECT_DOUBLE_EQ(sets[1].at("coupling_fg_us").get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(sets[1].at("coupling_pg_us").get<double>(), 2.0);
   EXPECT_NEAR(sets[1].at("first_reflection").at("s").get<double>(), 0.95, 1e-10);
 }
 

@@ -73,6 +73,16 @@ TEST(CaseParser, RefusesUnknownParameter) {
   expect_refused(d, {"parameters.viscosity_Pas", "unknown parameter"});
 }
 
+TEST(CaseParser, RefusesTheRetiredFemtogramKeyNamingItsSuccessor) {
+  json d = valid();
+  d["parameters"]["density_fg_um3"] = 1.0;
+  expect_refused(
+      d, {"parameters.density_fg_um3", "unknown parameter", "picogram", "now density_pg_um3"});
+  json s = valid();
+  s["sweep"]["density_fg_um3"] = {1.0};
+  expect_refused(s, {"sweep.density_fg_um3", "now density_pg_um3"});
+}
+
 TEST(CaseParser, RefusesOutOfRangeWithTheRange) {
   json d = valid();
   d["parameters"]["viscosity_mPas"] = -1.2;

@@ -33,7 +33,7 @@ TEST(CatalogueCopies, TheFrictionCasesDpPointIsRbcReleasesWithOnlyTheFrictionCha
       full_points("rbc_release", {{"phi", 0.485}, {"c_star_r_h", 1.7}});
   ASSERT_EQ(copy.size(), 1u);
   ASSERT_EQ(original.size(), 1u);
-  const std::set<std::string> changed = {"coupling_rule", "coupling_fg_us"};
+  const std::set<std::string> changed = {"coupling_rule", "coupling_pg_us"};
   for (const auto& [key, value] : original[0].items()) {
     if (changed.count(key)) continue;
     ASSERT_TRUE(copy[0].contains(key)) << key;

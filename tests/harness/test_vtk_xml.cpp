@@ -60,7 +60,7 @@ TEST(VtkXml, ASlabIsOneLayerOfTheWholeGridsIndices) {
   d.origin = Vec3::Constant(0.5);
   d.hi = {3, 2, 4};
   d.lo = {0, 0, 4};
-  d.point_data.push_back(vtk::scalars("density_fg_um3", std::vector<double>(4 * 3, 1.0)));
+  d.point_data.push_back(vtk::scalars("density_pg_um3", std::vector<double>(4 * 3, 1.0)));
   std::ostringstream out;
   vtk::write(out, d);
   EXPECT_NE(out.str().find("WholeExtent=\"0 3 0 2 4 4\" Origin=\"0.5 0.5 0.5\""), std::string::npos)

@@ -191,7 +191,7 @@ TEST(ParticleEffect, TimeStepBoundFollowsFrictionAndStiffness) {
   World w = two_points(Vec3(1, 1, 1), Vec3(1.3, 1, 1));
   w.points[0].resize(3);
   w.points[0].x[2] = Vec3(0.7, 1, 1);  // point 0 has two partners within 2 r_h
-  w.points[0].mass_fg = 2.0;
+  w.points[0].mass_pg = 2.0;
   const ParticleEffect effect(0, paper_particles(0.2, 3.0, "soft_sphere"));
   EXPECT_DOUBLE_EQ(effect.dt_bound_us(w), 2.0 / (3.0 * 2));
   const ParticleEffect conservative_only(0, paper_particles(0.2, 0.0, "hat"));

@@ -253,27 +253,27 @@ def rbc_release_membrane_viscosity(tier="full"):
 
 
 def stokes_drag_friction(tier="full"):
-    points = [point({"box_um": L, "coupling_fg_us": g, "coupling_rule": "fixed"},
+    points = [point({"box_um": L, "coupling_pg_us": g, "coupling_rule": "fixed"},
                     {"terminal_velocity_mm_s": ref(f"table2.v_term_mm_s.L{L}") * (2.0 / g) ** 0.15,
-                     "coupling_gamma_rule_fg_us": 1.46},
+                     "coupling_gamma_rule_pg_us": 1.46},
                     effects=("fluid", "membrane", "coupling"), wall_s=20.0 * L / 50)
               for L, g in ((50, 0.7), (50, 1.46), (50, 2.0), (50, 3.0), (100, 2.0))]
     checks = [check("terminal_velocity_mm_s", points[2]["measured"]["terminal_velocity_mm_s"],
-                    ref("table2.v_term_mm_s.L50"), rel=0.05, at={"box_um": 50, "coupling_fg_us": 2.0}, unit="mm/s")]
+                    ref("table2.v_term_mm_s.L50"), rel=0.05, at={"box_um": 50, "coupling_pg_us": 2.0}, unit="mm/s")]
     return result("stokes_drag_friction", tier, points, checks, source="Section 5.2.2, Table 2")
 
 
 def rbc_release_friction(tier="full"):
-    points = [point({"coupling_fg_us": g, "coupling_rule": "fixed", "force_nN": 0.192, "phi": 0.0},
+    points = [point({"coupling_pg_us": g, "coupling_rule": "fixed", "force_nN": 0.192, "phi": 0.0},
                     {"t_c_s": 3.5e-3 * g / (g + 0.5), "t_c_free_s": 2.7e-3 * g / (g + 0.5),
-                     "coupling_gamma_rule_fg_us": 0.485},
+                     "coupling_gamma_rule_pg_us": 0.485},
                     effects=("fluid", "membrane", "coupling"), wall_s=150.0)
               for g in (0.485, 1.0, 1.5, 2.0)]
-    points.append(point({"coupling_fg_us": 2.0, "coupling_rule": "fixed", "force_nN": 0.192, "phi": 0.485},
+    points.append(point({"coupling_pg_us": 2.0, "coupling_rule": "fixed", "force_nN": 0.192, "phi": 0.485},
                         {"t_c_s": 7.5e-3, "t_c_free_s": 7.8e-3},
                         effects=("fluid", "membrane", "particles", "coupling"), wall_s=1300.0))
     checks = [check("t_c_s", points[3]["measured"]["t_c_s"], ref("text.tc_s.phi0"), rel=0.35,
-                    at={"coupling_fg_us": 2.0, "phi": 0.0}, unit="s")]
+                    at={"coupling_pg_us": 2.0, "phi": 0.0}, unit="s")]
     return result("rbc_release_friction", tier, points, checks, source="Section 6.2, Figure 6")
 
 

@@ -17,7 +17,9 @@ class Spring final : public Effect {
     for (auto& set : w.points)
       for (std::size_t i = 0; i < set.size(); ++i) set.f[i] -= k_ * set.x[i];
   }
-  double dt_bound_us(const World& w) const override { return 2.0 * std::sqrt(w.points[0].mass_fg / k_); }
+  double dt_bound_us(const World& w) const override {
+    return 2.0 * std::sqrt(w.points[0].mass_pg / k_);
+  }
   std::string health(const World& w) const override {
     return w.points[0].x[0].norm() > 10 ? "amplitude " + std::to_string(w.points[0].x[0].norm()) : "";
   }

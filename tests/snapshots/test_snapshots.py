@@ -84,8 +84,8 @@ class ReleaseSeries(unittest.TestCase):
                 n = [round(p[f"box_{a}_um"] / p["grid_um"]) for a in "xyz"]
                 self.assertEqual(data.extent, (0, n[0] - 1, 0, n[1] - 1, 0, n[2] - 1))
                 self.assertEqual(data.origin, (0.5 * p["grid_um"],) * 3)
-                rho = data.point_data["density_fg_um3"]
-                self.assertLess(np.abs(rho / p["density_fg_um3"] - 1).max(), 0.01)
+                rho = data.point_data["density_pg_um3"]
+                self.assertLess(np.abs(rho / p["density_pg_um3"] - 1).max(), 0.01)
                 self.assertEqual(data.point_data["velocity_um_us"].shape, (np.prod(n), 3))
 
     def test_the_times_are_the_requested_ones_and_the_protocols_moments(self):

@@ -15,10 +15,10 @@
 namespace cytosol::stability {
 
 // Points at rest at x, with no force yet.
-inline PointSet resting_points(std::string name, std::vector<Vec3> x, double mass_fg = 1.0) {
+inline PointSet resting_points(std::string name, std::vector<Vec3> x, double mass_pg = 1.0) {
   PointSet s;
   s.name = std::move(name);
-  s.mass_fg = mass_fg;
+  s.mass_pg = mass_pg;
   s.x = std::move(x);
   s.v.assign(s.x.size(), Vec3::Zero());
   s.f.assign(s.x.size(), Vec3::Zero());

@@ -28,7 +28,7 @@ std::map<std::string, Case> case_per_protocol(const References& refs) {
 
 // A key named for its unit (box_um, dt_us, force_nN) says that unit in its spec.
 bool named_for_a_unit(const std::string& key) {
-  for (const char* suffix : {"_um", "_us", "_nN", "_mPas", "_Pa", "_um2", "_um3", "_s", "_fg"})
+  for (const char* suffix : {"_um", "_us", "_nN", "_mPas", "_Pa", "_um2", "_um3", "_s", "_pg"})
     if (key.ends_with(suffix)) return true;
   return false;
 }

@@ -55,7 +55,7 @@ TEST_P(Singularity, RelaxationStaysFiniteAndSeparatesThePairs) {
   std::cout << "[hard case] relaxation with 5 pairs at gap " << gap << " um: finite, converged, d_min >= 2 r_h\n";
 }
 
-// The same seedings run dynamically with DPD (m = 0.01 fg) at half the time step bound the
+// The same seedings run dynamically with DPD (m = 0.01 pg) at half the time step bound the
 // scene is built with: the first forces are huge, the step capped by nothing but the watchdog.
 TEST_P(Singularity, DynamicsStayFiniteOrStopNamingTheCloseParticles) {
   Scene s;

@@ -19,7 +19,7 @@ TEST(Units, ForceAndVelocityRoundTrip) {
   EXPECT_NEAR(u.velocity_from_lattice(u.velocity_to_lattice(5.894e-3)), 5.894e-3, 1e-18);
   // A node's momentum change F dt in lattice units equals the physical one.
   const double F = 0.4;
-  EXPECT_NEAR(u.force_to_lattice(F) * u.mass_fg() * u.agrid_um / u.dt_us, F * u.dt_us, 1e-15);
+  EXPECT_NEAR(u.force_to_lattice(F) * u.mass_pg() * u.agrid_um / u.dt_us, F * u.dt_us, 1e-15);
 }
 
 TEST(Units, RejectsImpossibleValues) {

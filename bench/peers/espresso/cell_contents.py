@@ -47,7 +47,7 @@ def add_dps(system, p, x):
     """DPs at x with their pairs and F*_soft with the membrane's nodes (c* = c_star_r_h r_h);
     their ids."""
     first = len(system.part.all())
-    system.part.add(pos=x, type=[DP] * len(x), mass=[p["dp_mass_fg"]] * len(x))
+    system.part.add(pos=x, type=[DP] * len(x), mass=[p["dp_mass_pg"]] * len(x))
     scene.set_dp_pairs(system, DP, p)
     system.non_bonded_inter[DP, NODE].soft_sphere.set_params(a=A_STAR, n=N_STAR, cutoff=p["c_star_r_h"] * p["r_h_um"],
                                                              offset=0.0)

@@ -44,12 +44,12 @@ def main(result_path, index, tag, out_path):
     if p.get("seeding_file"):
         x = scene.read_seeding(p, 0.0)
         n = len(x)
-        system.part.add(pos=x + scene.shift(walls), type=[DP] * n, mass=[p["dp_mass_fg"]] * n)
+        system.part.add(pos=x + scene.shift(walls), type=[DP] * n, mass=[p["dp_mass_pg"]] * n)
     else:
         n = int(round(phi * W * W * H / (4.0 / 3.0 * math.pi * r_h ** 3)))
         rng = np.random.default_rng(int(p["seed"]))
         x = rng.random((n, 3)) * np.array(box) + scene.shift(walls)
-        system.part.add(pos=x, type=[DP] * n, mass=[p["dp_mass_fg"]] * n)
+        system.part.add(pos=x, type=[DP] * n, mass=[p["dp_mass_pg"]] * n)
         a, n_ss = scene.SOFT_SPHERE_A, scene.SOFT_SPHERE_N
         system.non_bonded_inter[DP, DP].soft_sphere.set_params(a=a, n=n_ss, cutoff=2 * r_h, offset=0.0)
         contact = a * n_ss * (2 * r_h) ** -(n_ss + 1)
@@ -68,7 +68,7 @@ def main(result_path, index, tag, out_path):
     system.part.by_ids(list(map(int, fixed))).fix = [[True] * 3] * len(fixed)
     f = sigma * W * W / len(forced)
     system.part.by_ids(list(map(int, forced))).ext_force = [[f, 0.0, 0.0]] * len(forced)
-    lbf = scene.add_fluid(system, p, box, walls, p["dp_coupling_fg_us"])
+    lbf = scene.add_fluid(system, p, box, walls, p["dp_coupling_pg_us"])
 
     nz = int(round(H))
     every = int(p["sample_every"])
@@ -104,7 +104,7 @@ def main(result_path, index, tag, out_path):
                 "relative_viscosity": eta / p["viscosity_mPas"], "viscosity_uh_mPas": eta_uh,
                 "viscosity_uh_mPas_stderr": eta_uh * um_err / um, "shear_rate_uh_s": um / h * 1e6,
                 "n_particles": n, "n_fixed": len(fixed), "n_forced": len(forced),
-                "relax_steps": relax_steps, "coupling_gamma_fg_us": p["dp_coupling_fg_us"]}
+                "relax_steps": relax_steps, "coupling_gamma_pg_us": p["dp_coupling_pg_us"]}
     steps = int(p["warmup_steps"]) + samples * every
     scene.write_point(out_path, system, "plates", result["case"], tag, p, measured,
                       {"z_um": [k + 0.5 for k in range(nz)], "u_mm_s": list(profile * 1e3),

@@ -15,7 +15,7 @@ import numpy as np
 
 import scene
 
-TABLE_A1 = {"grid_um": 1.0, "dt_us": 0.05, "viscosity_mPas": 1.2, "density_fg_um3": 1.0}
+TABLE_A1 = {"grid_um": 1.0, "dt_us": 0.05, "viscosity_mPas": 1.2, "density_pg_um3": 1.0}
 STORED = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "reference", "espresso",
                       "tweezers.json")
 
@@ -40,7 +40,7 @@ def main(what, arg, steps):
         p = {**point["parameters"], "dt_us": TABLE_A1["dt_us"]}
         box = [p["box_x_um"], p["box_y_um"], p["box_z_um"]]
         system = scene.make_system(box, p["dt_us"], (False,) * 3, scene.CELL_BOND_REACH_UM)
-        scene.add_fluid(system, p, box, (False,) * 3, point["measured"]["coupling_gamma_fg_us"])
+        scene.add_fluid(system, p, box, (False,) * 3, point["measured"]["coupling_gamma_pg_us"])
         cell = scene.add_cell(system, p, arg, 0.5 * np.array(box))
         s = timed(system, steps)
         print(f"ms_per_step={1e3 * s / steps:.4g} node_steps_per_s={len(cell.mesh.points) * steps / s:.4g}")

@@ -74,7 +74,7 @@ def add_fluid(system, params, box_um, walls, gamma, force_density=(0.0, 0.0, 0.0
     agrid = params["grid_um"]
     if abs(agrid - 1.0) > 1e-12:
         raise PointError("the walls' layout assumes grid_um 1 (the paper's Table A1)")
-    rho = params["density_fg_um3"]
+    rho = params["density_pg_um3"]
     lbf = espressomd.lb.LBFluid(agrid=agrid, dens=rho, visc=params["viscosity_mPas"] / rho,
                                 tau=params["dt_us"], kT=0.0)
     system.actors.add(lbf)
@@ -158,9 +158,9 @@ def one_friction(point):
     """The IB-DC friction of every particle: the nodes' as cytosol coupled them, which the DPs'
     must equal where the point has DPs (4.2's LB thermostat has one gamma)."""
     m, p = point["measured"], point["parameters"]
-    gamma = m["coupling_gamma_fg_us"]
-    if p.get("phi", 0.0) > 0 and abs(m["dp_coupling_gamma_fg_us"] - gamma) > 1e-12 * gamma:
-        raise PointError(f"the nodes couple at {gamma}, the DPs at {m['dp_coupling_gamma_fg_us']} "
+    gamma = m["coupling_gamma_pg_us"]
+    if p.get("phi", 0.0) > 0 and abs(m["dp_coupling_gamma_pg_us"] - gamma) > 1e-12 * gamma:
+        raise PointError(f"the nodes couple at {gamma}, the DPs at {m['dp_coupling_gamma_pg_us']} "
                          "nN s/m: ESPResSo 4.2 has one friction")
     return gamma
 
@@ -183,7 +183,7 @@ def add_cell(system, params, mesh_prefix, centre, particle_type=0):
         kvisc=float(params.get("k_visc", 0.0)), check_orientation=True)
     cell = oif.OifCell(cell_type=cell_type, particle_type=particle_type,
                        origin=[float(o) for o in origin],
-                       particle_mass=float(params["node_mass_fg"]))
+                       particle_mass=float(params["node_mass_pg"]))
     return cell
 
 

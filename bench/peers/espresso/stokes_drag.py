@@ -46,7 +46,7 @@ def main(result_path, index, tag, mesh_prefix, out_path):
     L = p["box_um"]
     walls = (True, True, True)
     system = scene.make_system([L] * 3, p["dt_us"], walls, scene.CELL_BOND_REACH_UM)
-    gamma = m["coupling_gamma_fg_us"]  # what cytosol used: the rule's value for this mesh, or fixed
+    gamma = m["coupling_gamma_pg_us"]  # what cytosol used: the rule's value for this mesh, or fixed
     ids = add_sphere(system, p, gamma, mesh_prefix, walls)
     clock = scene.Clock()
     x0 = scene.positions(system, ids).mean(axis=0)
@@ -60,7 +60,7 @@ def main(result_path, index, tag, mesh_prefix, out_path):
         "velocity_ratio": v / v_inf,
         "boundary_effect_pct": 100 * (v / v_inf - 1),
         "R_over_L": R / L,
-        "coupling_gamma_fg_us": gamma,
+        "coupling_gamma_pg_us": gamma,
         "displacement_um": float(np.linalg.norm(scene.positions(system, ids).mean(axis=0) - x0)),
         "converged": 1.0 if steady["converged"] else 0.0,
         "steady_change_rel": steady["change_rel"],

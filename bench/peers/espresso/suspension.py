@@ -30,7 +30,7 @@ def add_suspension(system, p, walls):
     c_star = p["outer_c_star_r_h"] * p["r_h_um"]
     x = scene.read_seeding(p, c_star)
     first = len(system.part.all())
-    system.part.add(pos=x + scene.shift(walls), type=[DP] * len(x), mass=[p["dp_mass_fg"]] * len(x))
+    system.part.add(pos=x + scene.shift(walls), type=[DP] * len(x), mass=[p["dp_mass_pg"]] * len(x))
     scene.set_dp_pairs(system, DP, p)
     scene.add_dp_walls(system, DP, WALL, [p["box_um"]] * 3, walls, p["r_h_um"])
     system.non_bonded_inter[DP, NODE].soft_sphere.set_params(a=A_OUTER, n=N_OUTER, cutoff=c_star, offset=0.0)
@@ -87,7 +87,7 @@ def main(result_path, index, tag, mesh_prefix, out_path):
                 "empty_box_velocity_mm_s": v_empty * 1e3, "empty_box_converged": 1.0 if steady["converged"] else 0.0,
                 "velocity_ratio": v_empty / v_inf, "n_particles": len(dps),
                 "leaks_end": int((np.linalg.norm(x_dp - centre, axis=1) < R).sum()),
-                "coupling_gamma_fg_us": gamma, "dp_coupling_gamma_fg_us": gamma}
+                "coupling_gamma_pg_us": gamma, "dp_coupling_gamma_pg_us": gamma}
     steps = steady["steps"] + warmup + average
     scene.write_point(out_path, system, "suspension", result["case"], tag, p, measured,
                       {"t_us": t_us, "v_mm_s": v_mm_s, "empty_box_t_us": empty_series["t_us"],

@@ -111,7 +111,7 @@ def main(result_path, index, tag, mesh_prefix, out_path):
                 "stretch_change_rel": steady["change_rel"],
                 "stretch_halfway_rel": steady["halfway_rel"],
                 "stretch_ms": 1e-3 * p["dt_us"] * steady["steps"],
-                "coupling_gamma_fg_us": gamma, "loaded_nodes_per_end": loaded[0]}
+                "coupling_gamma_pg_us": gamma, "loaded_nodes_per_end": loaded[0]}
     stretched = area_volume(scene.positions(system, ids), triangles)
     measured.update({"area_rel": stretched[0] / rest[0], "volume_rel": stretched[1] / rest[1]})
     if dps is not None:
