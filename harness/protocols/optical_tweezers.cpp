@@ -148,8 +148,8 @@ void measure_stretch(const json& stretch, const Scene& scene, const TweezersScen
   out.measured["stretch_change_rel"] = stretch.at("change_rel");
   out.measured["stretch_halfway_rel"] = stretch.at("halfway_rel");
   out.measured["stretch_ms"] = 1e-3 * scene.world.dt_us * stretch.at("steps").get<double>();
-  out.measured["coupling_gamma_fg_us"] = tw.cell.gamma;
-  out.measured["coupling_gamma_rule_fg_us"] = tw.cell.gamma_rule;
+  out.measured["coupling_gamma_pg_us"] = tw.cell.gamma;
+  out.measured["coupling_gamma_rule_pg_us"] = tw.cell.gamma_rule;
   for (const auto& [name, values] : stretch.at("series").items()) out.series[name] = values;
   if (!tw.dps) return;
   const std::size_t n_dps = scene.world.points[tw.dps->set].size();
@@ -159,7 +159,7 @@ void measure_stretch(const json& stretch, const Scene& scene, const TweezersScen
   out.measured["pairs_stretched"] = stretch.at("pairs");
   out.measured["phi_accessible_rest"] = phi_accessible(p, tw.mesh.nodes, tw, n_dps);
   out.measured["phi_accessible_stretched"] = stretch.at("phi_accessible");
-  out.measured["dp_coupling_gamma_fg_us"] = tw.dps->gamma;
+  out.measured["dp_coupling_gamma_pg_us"] = tw.dps->gamma;
   out.measured["leaks_stretched"] = stretch.at("leaks");
   out.measured["hole_stretched_um"] = stretch.at("hole_um");
   out.measured["hole_stretched_over_c_star"] =
@@ -205,8 +205,8 @@ ProtocolSpec optical_tweezers_protocol() {
       {"stretch_change_rel", "", "relative change of d_a over the last probe"},
       {"stretch_halfway_rel", "", "relative change of d_a since half the stretch"},
       {"stretch_ms", "ms", "time under the load until the stretch stopped"},
-      {"coupling_gamma_fg_us", "nN s/m", "IB-DC friction per node"},
-      {"coupling_gamma_rule_fg_us", "nN s/m",
+      {"coupling_gamma_pg_us", "nN s/m", "IB-DC friction per node"},
+      {"coupling_gamma_rule_pg_us", "nN s/m",
        "IB-DC friction per node the group's rule gives this mesh "
        "(solver/coupling/friction_rules.hpp)"},
       {"loaded_nodes_per_end", "", "nodes sharing each end's force"},
@@ -221,7 +221,7 @@ ProtocolSpec optical_tweezers_protocol() {
        "with DPs"},
       {"phi_accessible_stretched", "", "the same in the cell at the end of the stretch",
        "with DPs"},
-      {"dp_coupling_gamma_fg_us", "nN s/m", "DP-fluid friction", "with DPs"},
+      {"dp_coupling_gamma_pg_us", "nN s/m", "DP-fluid friction", "with DPs"},
       {"leaks_stretched", "", "DPs outside the cell at the end of the stretch", "with DPs"},
       {"leaks_released", "", "DPs outside the cell at the end of the release",
        "with DPs and release_us > 0"},

@@ -149,7 +149,7 @@ PointOutcome measure(const Scene& scene, const Channel& c, const Params& p, cons
   out.measured["n_particles"] = double(scene.world.points[0].size());
   out.measured["n_fixed"] = double(c.n_fixed);
   out.measured["n_forced"] = double(c.n_forced);
-  out.measured["coupling_gamma_fg_us"] = c.gamma;
+  out.measured["coupling_gamma_pg_us"] = c.gamma;
   std::vector<double> z_um, u_mm_s, u_mid_mm_s;
   for (std::size_t k = 0; k < st.profile.size(); ++k)
     z_um.push_back((double(k) + 0.5) * c.fs.units.agrid_um), u_mm_s.push_back(st.profile[k] * 1e3);
@@ -199,17 +199,23 @@ ProtocolSpec parallel_plates_protocol() {
                              .blocks = std::nullopt})});
   s.required_effects = {"fluid", "particles", "coupling", "point_loads"};
   s.measures = {
-      {"viscosity_mPas", "mPa s", "sigma / (2 slope), slope of the bulk profile between the wall and forced layers, time-averaged"},
+      {"viscosity_mPas", "mPa s",
+       "sigma / (2 slope), slope of the bulk profile between the wall and forced layers, "
+       "time-averaged"},
       {"shear_rate_s", "1/s", "that bulk slope"},
-      {"viscosity_drift_rel", "", "viscosity of the averaging window's second half minus its first half's, over the viscosity: the window is past the start-up when near 0"},
-      {"bulk_strain", "", "the bulk's shear strain over the whole run (shear rate times warmup and averaging time)"},
+      {"viscosity_drift_rel", "",
+       "viscosity of the averaging window's second half minus its first half's, over the "
+       "viscosity: the window is past the start-up when near 0"},
+      {"bulk_strain", "",
+       "the bulk's shear strain over the whole run (shear rate times warmup and averaging time)"},
       {"relative_viscosity", "", "viscosity over the fluid's"},
-      {"viscosity_uh_mPas", "mPa s", "sigma (h - t/4) / (2 u_mid), the paper's u / h with the fixed layers inside h"},
+      {"viscosity_uh_mPas", "mPa s",
+       "sigma (h - t/4) / (2 u_mid), the paper's u / h with the fixed layers inside h"},
       {"shear_rate_uh_s", "1/s", "u_mid / h"},
       {"n_particles", "", "DPs in the channel"},
       {"n_fixed", "", "DPs held fixed at the walls"},
       {"n_forced", "", "DPs carrying the applied force"},
-      {"coupling_gamma_fg_us", "nN s/m", "DP-fluid friction used"},
+      {"coupling_gamma_pg_us", "nN s/m", "DP-fluid friction used"},
   };
   s.run = run;
   return s;

@@ -28,7 +28,7 @@ class Damper final : public Effect {
     for (auto& set : w.points)
       for (std::size_t i = 0; i < set.size(); ++i) set.f[i] -= gamma_ * set.v[i];
   }
-  double dt_bound_us(const World& w) const override { return 2.0 * w.points[0].mass_fg / gamma_; }
+  double dt_bound_us(const World& w) const override { return 2.0 * w.points[0].mass_pg / gamma_; }
 
  private:
   double gamma_;
