@@ -6,6 +6,7 @@
 #include <fstream>
 #include <set>
 
+#include "harness/case_templates.hpp"
 #include "harness/snapshot/snapshot_series.hpp"
 
 namespace cytosol::harness {
@@ -17,6 +18,41 @@ const std::vector<std::string> kEffects = {"fluid",     "walls",    "membrane", 
 
 [[noreturn]] void fail(const std::string& path, const std::string& key, const std::string& what) {
   throw CaseError(path + ": " + key + ": " + what);
+}
+
+// A case is a scene: its reasons are a sentence each, and what was measured to reach them is
+// in docs/findings/, linked by "finding".
+constexpr std::size_t kReasonChars = 200;
+constexpr std::size_t kNotesChars = 300;
+
+std::string short_text(const json& obj, const std::string& key, std::size_t limit,
+                       const std::string& path, const std::string& prefix) {
+  if (!obj.contains(key)) return {};
+  if (!obj[key].is_string()) fail(path, prefix + key, "expected a string, got " + obj[key].dump());
+  std::string text = obj[key].get<std::string>();
+  if (text.size() > limit)
+    fail(path, prefix + key,
+         "at most " + std::to_string(limit) + " characters (got " + std::to_string(text.size()) +
+             "): one sentence here; the measurements behind it go in docs/findings/, linked by "
+             "\"finding\"");
+  return text;
+}
+
+// Which expansion of a for_each check an error is about.
+std::string for_each_label(const json& check) {
+  return check.value("measure", "") + " at " + check.value("at", json::object()).dump();
+}
+
+// "<file>.md#<anchor>": an entry of docs/findings/.
+std::string finding_link(const json& obj, const std::string& path, const std::string& prefix) {
+  if (!obj.contains("finding")) return {};
+  const json& f = obj["finding"];
+  const std::string text = f.is_string() ? f.get<std::string>() : "";
+  const auto hash = text.find(".md#");
+  if (hash == std::string::npos || hash == 0 || hash + 4 == text.size())
+    fail(path, prefix + "finding",
+         "expected \"<file>.md#<anchor>\" (an entry of docs/findings/), got " + f.dump());
+  return text;
 }
 
 void require_only(const json& obj, const std::vector<TopKey>& keys, const std::string& path,
@@ -102,13 +138,46 @@ const std::vector<TopKey>& assumed_keys() {
   static const std::vector<TopKey> keys = {
       {"key", "string", "the parameter (or model constant) the paper does not give", true},
       {"value", "any", "the value chosen", true},
-      {"why", "string", "the physical reasoning", true},
+      {"why", "string", "the physical reasoning, one sentence (at most 200 characters)", true},
+      {"finding", "string", "`<file>.md#<anchor>`: the entry of docs/findings/ that measured it",
+       false},
+      {"calibrated_from", "object",
+       "{\"reference\": entry or list of entries, \"at\": {parameters}}: the value was chosen to "
+       "land on "
+       "these paper numbers, so the checks against them at these points report CALIBRATED, not "
+       "PASS",
+       false},
   };
   return keys;
 }
 
-Check parse_check(const json& j, std::size_t i, const Case& c, const References& refs) {
-  const std::string at = "checks[" + std::to_string(i) + "].";
+Calibration calibration(const json& a, const ProtocolSpec& p, const References& refs,
+                        const std::string& path, const std::string& prefix) {
+  const std::string at = prefix + "calibrated_from.";
+  const json& j = a["calibrated_from"];
+  if (!j.is_object() || !j.contains("reference"))
+    fail(path, at,
+         "expected {\"reference\": the entry (or entries) the value was chosen from, \"at\": "
+         "{...}}");
+  Calibration k;
+  k.key = a["key"].is_string() ? a["key"].get<std::string>() : a["key"].dump();
+  const json names = j["reference"].is_array() ? j["reference"] : json::array({j["reference"]});
+  for (const auto& n : names) {
+    if (!n.is_string() || !refs.has(n.get<std::string>()))
+      fail(path, at + "reference",
+           "no entry " + n.dump() + " in reference/*.json: a calibration names its source");
+    k.references.push_back(n.get<std::string>());
+  }
+  if (k.references.empty())
+    fail(path, at + "reference", "a calibration names the entries it was chosen from");
+  if (j.contains("at")) {
+    check_parameters(j["at"], p, path, at + "at");
+    k.at = j["at"];
+  }
+  return k;
+}
+
+Check parse_check(const json& j, const std::string& at, const Case& c, const References& refs) {
   if (!j.is_object()) fail(c.path, at, "expected an object");
   require_only(j, check_keys(), c.path, at);
   Check k;
@@ -117,9 +186,13 @@ Check parse_check(const json& j, std::size_t i, const Case& c, const References&
                    [&](const MeasureSpec& m) { return m.name == k.measure; }))
     fail(c.path, at + "measure", "protocol " + c.protocol->name + " measures no '" + k.measure + "'");
   k.name = j.contains("name") ? get_string(j, "name", c.path, at) : k.measure;
-  k.why = get_string(j, "why", c.path, at);
+  k.why = short_text(j, "why", kReasonChars, c.path, at);
   if (k.why.empty()) fail(c.path, at + "why", "every tolerance needs a reason");
-  k.xfail = get_string(j, "xfail", c.path, at);
+  k.xfail = short_text(j, "xfail", kReasonChars, c.path, at);
+  k.finding = finding_link(j, c.path, at);
+  if (!k.xfail.empty() && k.finding.empty())
+    fail(c.path, at + "finding",
+         "a known miss names the finding that measured it (\"<file>.md#<anchor>\")");
   if (j.contains("at")) {
     check_parameters(j["at"], *c.protocol, c.path, at + "at");
     k.at = j["at"];
@@ -188,8 +261,10 @@ const std::vector<TopKey>& case_keys() {
       {"title", "string", "one line saying what it measures", true},
       {"source", "string", "the table, figure or section of the paper it reproduces", true},
       {"protocol", "string", "the computational experiment (see the protocol list below)", true},
-      {"effects", "list of strings", "the effects the scene builds: fluid, walls, membrane, "
-                                     "particles, coupling, confinement, external", true},
+      {"effects", "list of strings",
+       "the effects the scene builds: fluid, walls, membrane, "
+       "particles, coupling, confinement, external",
+       true},
       {"parameters", "object", "protocol parameters (see the protocol's table)", false},
       {"sweep", "object", "parameter -> list of values; the run covers their cartesian product",
        false},
@@ -198,7 +273,15 @@ const std::vector<TopKey>& case_keys() {
        true},
       {"assumed", "list", "every value the paper does not give: {key, value, why}", false},
       {"checks", "list", "measured against reference (see the check keys)", true},
-      {"notes", "string", "free text for the reader of the report", false},
+      {"notes", "string",
+       "a few sentences for the reader (at most 300 characters); the case's measurements are in "
+       "docs/findings/<case>.md",
+       false},
+      {"extend", "string",
+       "another case of the same folder whose scene this one varies: it inherits protocol, "
+       "effects, parameters (laid under its own, key by key), sweep, points, tiers and assumed, "
+       "unless it gives them",
+       false},
   };
   return keys;
 }
@@ -214,17 +297,32 @@ const std::vector<TopKey>& check_keys() {
       {"abs", "number >= 0", "absolute tolerance, in the measure's unit", false},
       {"n_sigma", "number >= 0", "pass when |m - r| <= n_sigma * standard error of m", false},
       {"bounds", "[lo, hi]", "pass when lo <= m <= hi (or taken from the reference)", false},
-      {"why", "string", "the reason for this tolerance (required)", true},
-      {"xfail", "string", "a known miss and its reason: FAIL is reported as XFAIL", false},
+      {"why", "string",
+       "the reason for this tolerance, one sentence (at most 200 characters; required)", true},
+      {"xfail", "string",
+       "a known miss and its cause, one sentence (at most 200 characters): FAIL is reported as "
+       "XFAIL; needs `finding`",
+       false},
+      {"finding", "string",
+       "`<file>.md#<anchor>`: the entry of docs/findings/ with the measurements behind the check",
+       false},
+      {"for_each", "object",
+       "key -> list of values (or \"sweep\": the case's sweep list of that parameter): one check "
+       "per combination; a parameter is set in `at`, `measure` sets the measure, `{key}` in name "
+       "and reference is replaced by the value",
+       false},
       {"along", "string", "ordering check: the parameter the matching points are sorted by", false},
-      {"order", "string", "ordering check: `increasing` or `decreasing` (strictly) along `along`, or `constant` (every point within rel/abs of the first)",
+      {"order", "string",
+       "ordering check: `increasing` or `decreasing` (strictly) along `along`, or `constant` "
+       "(every point within rel/abs of the first)",
        false},
   };
   return keys;
 }
 
-Case parse_case(const json& doc, const std::string& path, const References& refs) {
-  if (!doc.is_object()) fail(path, "(top level)", "expected a JSON object");
+Case parse_case(const json& written, const std::string& path, const References& refs) {
+  if (!written.is_object()) fail(path, "(top level)", "expected a JSON object");
+  const json doc = resolve_extend(written, path);
   require_only(doc, case_keys(), path, "");
   Case c;
   c.path = path;
@@ -234,7 +332,7 @@ Case parse_case(const json& doc, const std::string& path, const References& refs
     fail(path, "case", "expected \"" + stem + "\" (the file name), got \"" + c.name + "\"");
   c.title = get_string(doc, "title", path, "");
   c.source = get_string(doc, "source", path, "");
-  c.notes = get_string(doc, "notes", path, "");
+  c.notes = short_text(doc, "notes", kNotesChars, path, "");
   const std::string proto = get_string(doc, "protocol", path, "");
   c.protocol = find_protocol(proto);
   if (!c.protocol) {
@@ -298,13 +396,22 @@ Case parse_case(const json& doc, const std::string& path, const References& refs
       const std::string at = "assumed[" + std::to_string(i) + "].";
       if (!a.is_object()) fail(path, at, "expected an object");
       require_only(a, assumed_keys(), path, at);
-      if (get_string(a, "why", path, at).empty()) fail(path, at + "why", "needs a reason");
+      if (short_text(a, "why", kReasonChars, path, at).empty())
+        fail(path, at + "why", "needs a reason");
+      finding_link(a, path, at);
+      if (a.contains("calibrated_from"))
+        c.calibrations.push_back(calibration(a, *c.protocol, refs, path, at));
     }
     c.assumed = doc["assumed"];
   }
   if (!doc["checks"].is_array()) fail(path, "checks", "expected a list");
-  for (std::size_t i = 0; i < doc["checks"].size(); ++i)
-    c.checks.push_back(parse_check(doc["checks"][i], i, c, refs));
+  for (std::size_t i = 0; i < doc["checks"].size(); ++i) {
+    const std::string at = "checks[" + std::to_string(i) + "]";
+    const std::vector<json> expanded = expand_for_each(doc["checks"][i], c.sweep, path, at + ".");
+    for (const json& j : expanded)
+      c.checks.push_back(
+          parse_check(j, at + (expanded.size() > 1 ? " " + for_each_label(j) : "") + ".", c, refs));
+  }
   // Every point of every tier must resolve: bad input is refused before anything runs.
   for (const auto& [t, spec] : tiers.items()) (void)spec, resolve_points(c, t, json::object());
   return c;

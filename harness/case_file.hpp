@@ -18,10 +18,19 @@ struct Check {
   std::optional<double> rel, abs, n_sigma;
   std::optional<std::pair<double, double>> bounds;  // from the check or the reference
   std::string why;
-  std::string xfail;  // non-empty: a known miss, with its reason
+  std::string xfail;    // non-empty: a known miss, with its cause
+  std::string finding;  // "<file>.md#<anchor>" in docs/findings/
   // An ordering check: over the matching points sorted by `along`, the measure
   // must rise ("increasing") or fall ("decreasing") strictly.
   std::string along, order;
+};
+
+// A parameter chosen so that a measure lands on a paper number: a check against that number, at
+// the points the choice applies to, reproduces nothing and reports CALIBRATED, never PASS.
+struct Calibration {
+  std::string key;                      // the assumed entry's key
+  std::vector<std::string> references;  // the entries it was chosen from
+  json at = json::object();             // the points that carry the chosen value
 };
 
 struct Case {
@@ -34,6 +43,7 @@ struct Case {
   json points = json::array();
   json tiers = json::object();
   json assumed = json::array();
+  std::vector<Calibration> calibrations;
   std::vector<Check> checks;
 };
 

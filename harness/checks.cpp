@@ -14,6 +14,8 @@ std::string to_string(Status s) {
     case Status::skip: return "SKIP";
     case Status::xfail: return "XFAIL";
     case Status::xpass: return "XPASS";
+    case Status::calibrated:
+      return "CALIBRATED";
   }
   return "?";
 }
@@ -35,7 +37,17 @@ std::string unit_of(const Case& c, const std::string& measure) {
   return "";
 }
 
-CheckResult evaluate_one(const Check& k, const CheckResult& base, const json& point,
+// The assumed value that was chosen to land on this check's reference at this point, if any.
+const Calibration* calibrated_by(const Case& c, const Check& k, const json& point) {
+  for (const auto& cal : c.calibrations)
+    if (std::find(cal.references.begin(), cal.references.end(), k.reference) !=
+            cal.references.end() &&
+        point_matches(point["parameters"], cal.at))
+      return &cal;
+  return nullptr;
+}
+
+CheckResult evaluate_one(const Case& c, const Check& k, const CheckResult& base, const json& point,
                          const References& refs) {
   CheckResult r = base;
   const json& measured = point["measured"];
@@ -62,10 +74,16 @@ CheckResult evaluate_one(const Check& k, const CheckResult& base, const json& po
       ok = ok && within_sigma(m, ref, std::hypot(s, s_ref), *k.n_sigma);
     }
   }
-  if (k.xfail.empty())
+  const Calibration* cal = ok && k.xfail.empty() ? calibrated_by(c, k, point) : nullptr;
+  if (cal) {
+    r.status = Status::calibrated;
+    r.detail =
+        cal->key + " was chosen to land on this entry: within tolerance, reproducing nothing";
+  } else if (k.xfail.empty()) {
     r.status = ok ? Status::pass : Status::fail;
-  else
+  } else {
     r.status = ok ? Status::xpass : Status::xfail;
+  }
   return r;
 }
 // Strictly monotone, or constant within a tolerance, along a parameter over the matching points.
@@ -111,6 +129,7 @@ std::vector<CheckResult> evaluate_checks(const Case& c, const References& refs, 
     base.unit = unit_of(c, k.measure);
     base.why = k.why;
     base.xfail = k.xfail;
+    base.finding = k.finding;
     base.rel = k.rel;
     base.abs = k.abs;
     base.n_sigma = k.n_sigma;
@@ -127,7 +146,7 @@ std::vector<CheckResult> evaluate_checks(const Case& c, const References& refs, 
       out.push_back(evaluate_order(k, base, matching));
     } else {
       for (const json* p : matching) {
-        CheckResult r = evaluate_one(k, base, *p, refs);
+        CheckResult r = evaluate_one(c, k, base, *p, refs);
         // A check over several points says which point each result judged.
         if (matching.size() > 1) r.at = (*p)["parameters"];
         out.push_back(r);
@@ -159,6 +178,7 @@ json to_json(const CheckResult& r) {
   if (!r.reference_name.empty()) j["reference_name"] = r.reference_name;
   if (!r.at.empty()) j["at"] = r.at;
   if (!r.xfail.empty()) j["xfail"] = r.xfail;
+  if (!r.finding.empty()) j["finding"] = r.finding;
   if (!r.detail.empty()) j["detail"] = r.detail;
   return j;
 }

@@ -8,7 +8,7 @@
 
 namespace cytosol::harness {
 
-enum class Status { pass, fail, error, skip, xfail, xpass };
+enum class Status { pass, fail, error, skip, xfail, xpass, calibrated };
 std::string to_string(Status s);
 
 // |m - r| <= abs + rel |r|
@@ -18,7 +18,7 @@ bool within_sigma(double measured, double reference, double stderr_m, double n_s
 bool within_bounds(double measured, double lo, double hi);
 
 struct CheckResult {
-  std::string name, measure, reference_name, unit, why, xfail;
+  std::string name, measure, reference_name, unit, why, xfail, finding;
   json at;
   std::optional<double> measured, reference, rel, abs, n_sigma;
   std::optional<std::pair<double, double>> bounds;
@@ -29,7 +29,8 @@ struct CheckResult {
 // Evaluates every check against the measured points (each {"parameters", "measured"}).
 // A check whose point did not run in this tier is SKIP.
 std::vector<CheckResult> evaluate_checks(const Case& c, const References& refs, const json& points);
-// Overall status of a run: error > fail/xpass > pass (skip and xfail do not fail a run).
+// Overall status of a run: error > fail/xpass > pass (skip, xfail and calibrated do not fail a
+// run).
 Status overall(const std::vector<CheckResult>& checks);
 json to_json(const CheckResult& r);
 

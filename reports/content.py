@@ -2,6 +2,7 @@
 
 from collections import Counter
 from datetime import datetime, timezone
+from pathlib import Path
 
 import accuracy
 import compare
@@ -12,7 +13,8 @@ from blocks import Heading, Image, Link, Para, Report, Table
 from names import axis_label, difference, is_number, number, seconds, settings
 from results import STATUSES, checked_at
 
-COUNT_LABELS = {"PASS": "passed", "FAIL": "failed", "XFAIL": "expected failures (XFAIL)",
+COUNT_LABELS = {"PASS": "passed", "CALIBRATED": "calibrated (a parameter was chosen from that number)",
+                "FAIL": "failed", "XFAIL": "expected failures (XFAIL)",
                 "XPASS": "unexpected passes (XPASS, count as failures)", "SKIP": "skipped", "ERROR": "errors"}
 MAX_ROWS = 200  # longer lists of regressions are cut, with a note saying how many were left out
 
@@ -42,6 +44,40 @@ def _statuses(checks):
 def summary(results):
     rows = [[k, str(v)] for k, v in summary_counts(results).items()]
     return [Heading("Summary"), Table(["", "count"], rows, id="summary")]
+
+
+SCORE_COLUMNS = {"reproduced": ("PASS",), "calibrated": ("CALIBRATED",), "xfail": ("XFAIL",),
+                 "failed": ("FAIL", "XPASS", "ERROR"), "not run": ("SKIP",)}
+
+
+def score_rows(results, refs):
+    """{paper table: Counter of SCORE_COLUMNS} over the checks against the paper's own numbers in
+    the results without a label (a labelled result is a variant, scored in its own section)."""
+    rows = {}
+    for r in results:
+        if r.label:
+            continue
+        for c in r.checks:
+            table = refs.table(c.get("reference_name", ""))
+            if not table or c.get("reference_name", "").startswith("espresso."):
+                continue
+            column = next(k for k, v in SCORE_COLUMNS.items() if c.get("status") in v)
+            rows.setdefault(table, Counter())[column] += 1
+    return rows
+
+
+def score(results, refs):
+    rows = score_rows(results, refs)
+    body = [[table] + [str(rows[table][k]) for k in SCORE_COLUMNS] for table in sorted(rows)]
+    total = sum(rows.values(), Counter())
+    body.append(["all"] + [str(total[k]) for k in SCORE_COLUMNS])
+    return [Heading("Score against the paper"),
+            Para("Each check against a number of the paper, by the table (figure or section) it comes from, in the "
+                 "results without a label. Reproduced: within its tolerance. Calibrated: within tolerance, but a "
+                 "parameter was chosen to land on that very number (the case's assumed calibrated_from), so it "
+                 "reproduces nothing. XFAIL: a known miss, its cause in the check. Not run: no point of this tier.",
+                 "note"),
+            Table(["paper"] + list(SCORE_COLUMNS), body, id="score")]
 
 
 def cases(results):
@@ -132,13 +168,20 @@ def _tolerance(c):
     return " + ".join(p for p in parts if p) or "–"
 
 
+FINDINGS = Path(__file__).resolve().parent.parent / "docs" / "findings"
+
+
+def _finding(entry):
+    return f"Measured: docs/findings/{entry['finding']}." if entry.get("finding") else ""
+
+
 def checks_table(result, refs):
     rows = []
     for c, at in checked_at(result):
         name = c.get("reference_name", "")
         source = f"{name} ({refs.where(name)})" if name and refs.where(name) else name
         why = " ".join(x for x in (c.get("why", ""), f"XFAIL: {c['xfail']}." if c.get("xfail") else "",
-                                   f"({c['detail']})" if c.get("detail") else "") if x)
+                                   f"({c['detail']})" if c.get("detail") else "", _finding(c)) if x)
         rows.append([c.get("name", c.get("measure", "")), settings(compare.shown_at(result, at)),
                      number(c.get("measured")), _paper(c), c.get("unit", ""), _difference(c), _tolerance(c),
                      c.get("status", ""), source, why])
@@ -163,12 +206,16 @@ def result_section(result, refs, out_dir):
                 f"{', '.join(d.get('effects', []))}; tier {result.tier}; commit {d.get('commit', '?')}, "
                 f"{d.get('date', '?')}."),
            Para(f"Status: {result.status}.", "good" if result.status == "PASS" else "bad")]
+    if (FINDINGS / f"{result.name}.md").exists():
+        out.append(Para(f"What was measured to set its checks and assumptions, with the commands: "
+                        f"docs/findings/{result.name}.md.", "note"))
     if d.get("overrides"):
         out.append(Para(f"Overrides: {settings(d['overrides'])}.", "note"))
     if d.get("error"):
         out.append(Para(d["error"], "bad"))
     out += [Heading("Checks against the paper", 3), checks_table(result, refs), Heading("Assumptions", 3)]
-    assumed = [[a.get("key", ""), number(a.get("value")), a.get("why", "")] for a in d.get("assumed", [])]
+    assumed = [[a.get("key", ""), number(a.get("value")), " ".join(x for x in (a.get("why", ""), _finding(a)) if x)]
+               for a in d.get("assumed", [])]
     out.append(Table(["parameter", "value", "why"], assumed) if assumed else Para("None.", "note"))
     out += [Heading("Cost", 3), cost_table(result)]
     study = accuracy.study(result)
@@ -193,7 +240,7 @@ def build(results, refs, out_dir, results_dir, findings=None, baseline_dir=None)
     commits = sorted({r.data.get("commit", "?") for r in results})
     report = Report("cytosol: reproduction report")
     report.add(Para(f"Results from {results_dir} ({', '.join(commits) or 'no results'}), written {when}."))
-    report.add(*summary(results), *peer.section(results, refs), *regressions(findings or [], baseline_dir),
+    report.add(*score(results, refs), *summary(results), *peer.section(results, refs), *regressions(findings or [], baseline_dir),
                *cases(results),
                *model_changes(results))
     for r in results:

@@ -14,7 +14,7 @@ table { border-collapse: collapse; margin: 0.5em 0 1.2em; font-size: 0.9em; }
 th, td { border: 1px solid #ccc; padding: 3px 7px; text-align: left; vertical-align: top; }
 th { background: #f0f0f0; }
 td.PASS, td.XFAIL { background: #dff3df; } td.FAIL, td.XPASS, td.ERROR { background: #f8d7d7; }
-td.SKIP { background: #eee; } td.XFAIL { color: #555; }
+td.SKIP { background: #eee; } td.CALIBRATED { background: #fff3cd; } td.XFAIL { color: #555; }
 p.good { color: #1a6e1a; } p.bad { color: #a01010; font-weight: bold; } p.note { color: #555; }
 figure { margin: 0.5em 0 1.5em; } figure img { max-width: 100%; border: 1px solid #ddd; }
 figcaption { font-size: 0.9em; color: #444; max-width: 900px; }

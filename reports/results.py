@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pandas as pd
 
-STATUSES = ("PASS", "FAIL", "ERROR", "SKIP", "XFAIL", "XPASS")
+STATUSES = ("PASS", "CALIBRATED", "FAIL", "ERROR", "SKIP", "XFAIL", "XPASS")
 TIER_ORDER = ("quick", "full")
 # The catalogue's order (DESIGN.md, "The catalogue"); other cases follow alphabetically.
 CASE_ORDER = ("empty_channel_viscosity", "stokes_drag_box_sweep", "phi_overlap", "conservative_only_viscosity",
@@ -175,6 +175,10 @@ class References:
 
     def bounds(self, name):
         return self.entries.get(name, {}).get("bounds")
+
+    def table(self, name):
+        """The paper's table (or figure, or section) an entry is read from, '' for another code's."""
+        return self.entries.get(name, {}).get("where", {}).get("table", "")
 
     def where(self, name):
         w = self.entries.get(name, {}).get("where", {})
