@@ -1,5 +1,6 @@
 """What the report says: the blocks of each section, built from the result sets."""
 
+import math
 from collections import Counter
 from datetime import datetime, timezone
 from pathlib import Path
@@ -52,18 +53,62 @@ SCORE_COLUMNS = {"reproduced": ("PASS",), "calibrated": ("CALIBRATED",), "xfail"
 
 def score_rows(results, refs):
     """{paper table: Counter of SCORE_COLUMNS} over the checks against the paper's own numbers in
-    the results without a label (a labelled result is a variant, scored in its own section)."""
+    the results without a label (a labelled result is a variant: the model-change section compares it)."""
     rows = {}
+    for table, c in _paper_checks(results, refs):
+        column = next(k for k, v in SCORE_COLUMNS.items() if c.get("status") in v)
+        rows.setdefault(table, Counter())[column] += 1
+    return rows
+
+
+def _paper_checks(results, refs):
+    """(table, check) for every check against a number of the paper in the results without a label."""
     for r in results:
         if r.label:
             continue
         for c in r.checks:
-            table = refs.table(c.get("reference_name", ""))
-            if not table or c.get("reference_name", "").startswith("espresso."):
-                continue
-            column = next(k for k, v in SCORE_COLUMNS.items() if c.get("status") in v)
-            rows.setdefault(table, Counter())[column] += 1
-    return rows
+            name = c.get("reference_name", "")
+            if refs.table(name) and not name.startswith("espresso."):
+                yield refs.table(name), c
+
+
+def sign_test_p(n_high, n_low):
+    """Two-sided sign test: the chance of a split at least this uneven when high and low are even odds."""
+    n, k = n_high + n_low, max(n_high, n_low)
+    return min(1.0, 2 * sum(math.comb(n, i) for i in range(k, n + 1)) / 2 ** n) if n else 1.0
+
+
+BIAS_MIN_ROWS, BIAS_P = 5, 0.05
+
+
+def biases(results, refs):
+    """[(table, rows, high, low, smallest and largest deviation, p)] for every paper table whose checked
+    rows deviate one way more often than chance allows (sign test, p < BIAS_P over at least BIAS_MIN_ROWS)."""
+    dev = {}
+    for table, c in _paper_checks(results, refs):
+        m, ref = c.get("measured"), c.get("reference")
+        if is_number(m) and is_number(ref) and ref and m != ref and c.get("status") != "SKIP":
+            dev.setdefault(table, []).append(m / ref - 1)
+    out = []
+    for table, d in sorted(dev.items()):
+        high, low = sum(x > 0 for x in d), sum(x < 0 for x in d)
+        p = sign_test_p(high, low)
+        if len(d) >= BIAS_MIN_ROWS and p < BIAS_P:
+            out.append((table, len(d), high, low, min(d), max(d), p))
+    return out
+
+
+def _bias_section(results, refs):
+    found = biases(results, refs)
+    if not found:
+        return [Para(f"No table's rows deviate one way beyond chance (sign test, p < {BIAS_P:g}, "
+                     f"at least {BIAS_MIN_ROWS} rows).", "note")]
+    rows = [[t, str(n), str(h), str(lo), f"{100 * a:+.1f}% to {100 * b:+.1f}%", f"{p:.2g}"]
+            for t, n, h, lo, a, b, p in found]
+    return [Para("A bias is a finding: in these tables the rows deviate from the paper one way more often than "
+                 "chance allows, so their passes are one systematic offset inside the tolerance, not independent "
+                 "agreements.", "bad"),
+            Table(["paper", "rows", "high", "low", "deviation", "p (sign test)"], rows, id="biases")]
 
 
 def score(results, refs):
@@ -77,7 +122,7 @@ def score(results, refs):
                  "parameter was chosen to land on that very number (the case's assumed calibrated_from), so it "
                  "reproduces nothing. XFAIL: a known miss, its cause in the check. Not run: no point of this tier.",
                  "note"),
-            Table(["paper"] + list(SCORE_COLUMNS), body, id="score")]
+            Table(["paper"] + list(SCORE_COLUMNS), body, id="score"), *_bias_section(results, refs)]
 
 
 def cases(results):

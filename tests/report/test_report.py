@@ -10,9 +10,10 @@ import support  # first: puts reports/ on the path
 import synthetic
 
 import accuracy
+import content
 import figures
 import names
-from results import References, load_results
+from results import References, Result, load_results
 
 
 def expected_counts(results_dir):
@@ -46,6 +47,26 @@ class ReportTest(support.RenderedEverything, unittest.TestCase):
         for label, n in expected.items():
             self.assertEqual(summary[label], str(n), label)
             self.assertIn(f"| {label} | {n} |", self.md)
+
+    def test_the_score_comes_first_and_agrees_with_a_hand_count(self):
+        refs = References(synthetic.REPO / "reference")
+        hand = Counter()
+        for f in (json.loads(p.read_text()) for p in Path(self.results).glob("*.json")):
+            for c in [] if f.get("label") else f["checks"]:
+                name = c.get("reference_name", "")
+                if refs.table(name) and not name.startswith("espresso."):
+                    hand[c["status"]] += 1
+        rows = support.read_html(self.html)[0]["score"]
+        self.assertEqual(rows[0], ["paper", "reproduced", "calibrated", "xfail", "failed", "not run"])
+        total = dict(zip(rows[0], rows[-1]))
+        self.assertEqual(total["paper"], "all")
+        self.assertGreater(hand["PASS"], 0)
+        self.assertEqual(int(total["reproduced"]), hand["PASS"])
+        self.assertEqual(int(total["calibrated"]), hand["CALIBRATED"])
+        self.assertEqual(int(total["xfail"]), hand["XFAIL"])
+        self.assertEqual(int(total["failed"]), hand["FAIL"] + hand["XPASS"] + hand["ERROR"])
+        self.assertEqual(int(total["not run"]), hand["SKIP"])
+        self.assertLess(self.md.index("Score against the paper"), self.md.index("## Summary"))
 
     def test_every_result_has_its_sections(self):
         for r in load_results(self.results):
@@ -148,3 +169,29 @@ class NamesTest(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class BiasTest(unittest.TestCase):
+    """Rows of one table that all pass high are one offset, not independent agreements."""
+
+    refs = References(synthetic.REPO / "reference")
+    rows = [f"table5.r0.5.g3.0.sr{sr}.viscosity_mPas" for sr in (27, 68)] + \
+           [f"table5.r0.3.g3.0.sr{sr}.viscosity_mPas" for sr in (36, 64)]
+
+    def plates(self, factors):
+        names_ = (self.rows * 2)[:len(factors)]
+        checks = [synthetic.check("viscosity_mPas", f * self.refs.value(n), self.refs.value(n), rel=0.15,
+                                  reference_name=n) for n, f in zip(names_, factors)]
+        return [Result(Path("plates.json"), synthetic.result("parallel_plates", "full", [], checks))]
+
+    def test_the_sign_test(self):
+        self.assertAlmostEqual(content.sign_test_p(5, 0), 2 / 32)
+        self.assertAlmostEqual(content.sign_test_p(6, 0), 2 / 64)
+        self.assertAlmostEqual(content.sign_test_p(3, 3), 1.0)
+
+    def test_every_row_high_is_a_bias_and_a_mixed_table_is_not(self):
+        found = content.biases(self.plates([1.08, 1.1, 1.12, 1.15, 1.09, 1.11]), self.refs)
+        self.assertEqual([(t, n, h, lo) for t, n, h, lo, *_ in found], [("Table 5", 6, 6, 0)])
+        self.assertAlmostEqual(found[0][4], 0.08)
+        self.assertEqual(content.biases(self.plates([1.08, 0.9, 1.12, 0.95, 1.09, 1.11]), self.refs), [])
+        self.assertEqual(content.biases(self.plates([1.08, 1.1, 1.12, 1.15]), self.refs), [])  # too few rows
