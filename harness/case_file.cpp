@@ -190,6 +190,7 @@ Check parse_check(const json& j, const std::string& at, const Case& c, const Ref
   if (k.why.empty()) fail(c.path, at + "why", "every tolerance needs a reason");
   k.xfail = short_text(j, "xfail", kReasonChars, c.path, at);
   k.finding = finding_link(j, c.path, at);
+  k.proxy = short_text(j, "proxy", kReasonChars, c.path, at);
   if (!k.xfail.empty() && k.finding.empty())
     fail(c.path, at + "finding",
          "a known miss names the finding that measured it (\"<file>.md#<anchor>\")");
@@ -305,6 +306,10 @@ const std::vector<TopKey>& check_keys() {
        false},
       {"finding", "string",
        "`<file>.md#<anchor>`: the entry of docs/findings/ with the measurements behind the check",
+       false},
+      {"proxy", "string",
+       "how the checked point differs from the paper's experiment (e.g. no DPs where the table has "
+       "them): the report scores it apart, never as a reproduction",
        false},
       {"for_each", "object",
        "key -> list of values (or \"sweep\": the case's sweep list of that parameter): one check "

@@ -20,6 +20,7 @@ struct Check {
   std::string why;
   std::string xfail;    // non-empty: a known miss, with its cause
   std::string finding;  // "<file>.md#<anchor>" in docs/findings/
+  std::string proxy;    // non-empty: the point is not the paper's experiment, and how it differs
   // An ordering check: over the matching points sorted by `along`, the measure
   // must rise ("increasing") or fall ("decreasing") strictly.
   std::string along, order;

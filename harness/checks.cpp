@@ -130,6 +130,7 @@ std::vector<CheckResult> evaluate_checks(const Case& c, const References& refs, 
     base.why = k.why;
     base.xfail = k.xfail;
     base.finding = k.finding;
+    base.proxy = k.proxy;
     base.rel = k.rel;
     base.abs = k.abs;
     base.n_sigma = k.n_sigma;
@@ -179,6 +180,7 @@ json to_json(const CheckResult& r) {
   if (!r.at.empty()) j["at"] = r.at;
   if (!r.xfail.empty()) j["xfail"] = r.xfail;
   if (!r.finding.empty()) j["finding"] = r.finding;
+  if (!r.proxy.empty()) j["proxy"] = r.proxy;
   if (!r.detail.empty()) j["detail"] = r.detail;
   return j;
 }

@@ -18,7 +18,7 @@ bool within_sigma(double measured, double reference, double stderr_m, double n_s
 bool within_bounds(double measured, double lo, double hi);
 
 struct CheckResult {
-  std::string name, measure, reference_name, unit, why, xfail, finding;
+  std::string name, measure, reference_name, unit, why, xfail, finding, proxy;
   json at;
   std::optional<double> measured, reference, rel, abs, n_sigma;
   std::optional<std::pair<double, double>> bounds;

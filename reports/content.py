@@ -48,7 +48,7 @@ def summary(results):
 
 
 SCORE_COLUMNS = {"reproduced": ("PASS",), "calibrated": ("CALIBRATED",), "xfail": ("XFAIL",),
-                 "failed": ("FAIL", "XPASS", "ERROR"), "not run": ("SKIP",)}
+                 "failed": ("FAIL", "XPASS", "ERROR"), "not run": ("SKIP",), "proxy": ()}
 
 
 def score_rows(results, refs):
@@ -56,7 +56,7 @@ def score_rows(results, refs):
     the results without a label (a labelled result is a variant: the model-change section compares it)."""
     rows = {}
     for table, c in _paper_checks(results, refs):
-        column = next(k for k, v in SCORE_COLUMNS.items() if c.get("status") in v)
+        column = "proxy" if c.get("proxy") else next(k for k, v in SCORE_COLUMNS.items() if c.get("status") in v)
         rows.setdefault(table, Counter())[column] += 1
     return rows
 
@@ -120,7 +120,8 @@ def score(results, refs):
             Para("Each check against a number of the paper, by the table (figure or section) it comes from, in the "
                  "results without a label. Reproduced: within its tolerance. Calibrated: within tolerance, but a "
                  "parameter was chosen to land on that very number (the case's assumed calibrated_from), so it "
-                 "reproduces nothing. XFAIL: a known miss, its cause in the check. Not run: no point of this tier.",
+                 "reproduces nothing. XFAIL: a known miss, its cause in the check. Not run: no point of this tier. "
+                 "Proxy: the point is not the paper's experiment (the check says how), whatever its status.",
                  "note"),
             Table(["paper"] + list(SCORE_COLUMNS), body, id="score"), *_bias_section(results, refs)]
 

@@ -189,6 +189,11 @@ class BiasTest(unittest.TestCase):
         self.assertAlmostEqual(content.sign_test_p(6, 0), 2 / 64)
         self.assertAlmostEqual(content.sign_test_p(3, 3), 1.0)
 
+    def test_a_proxy_is_scored_apart_whatever_its_status(self):
+        results = self.plates([1.0, 1.0])
+        results[0].data["checks"][1]["proxy"] = "no DPs where the table has them"
+        self.assertEqual(content.score_rows(results, self.refs)["Table 5"], Counter({"reproduced": 1, "proxy": 1}))
+
     def test_every_row_high_is_a_bias_and_a_mixed_table_is_not(self):
         found = content.biases(self.plates([1.08, 1.1, 1.12, 1.15, 1.09, 1.11]), self.refs)
         self.assertEqual([(t, n, h, lo) for t, n, h, lo, *_ in found], [("Table 5", 6, 6, 0)])
