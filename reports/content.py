@@ -56,7 +56,9 @@ def score_rows(results, refs):
     the results without a label (a labelled result is a variant: the model-change section compares it)."""
     rows = {}
     for table, c in _paper_checks(results, refs):
-        column = "proxy" if c.get("proxy") else next(k for k, v in SCORE_COLUMNS.items() if c.get("status") in v)
+        column = next(k for k, v in SCORE_COLUMNS.items() if c.get("status") in v)
+        if c.get("proxy") and column != "not run":
+            column = "proxy"
         rows.setdefault(table, Counter())[column] += 1
     return rows
 
@@ -121,7 +123,8 @@ def score(results, refs):
                  "results without a label. Reproduced: within its tolerance. Calibrated: within tolerance, but a "
                  "parameter was chosen to land on that very number (the case's assumed calibrated_from), so it "
                  "reproduces nothing. XFAIL: a known miss, its cause in the check. Not run: no point of this tier. "
-                 "Proxy: the point is not the paper's experiment (the check says how), whatever its status.",
+                 "Proxy: a check that ran on a point that is not the paper's experiment (the check says how), "
+                 "whatever its status.",
                  "note"),
             Table(["paper"] + list(SCORE_COLUMNS), body, id="score"), *_bias_section(results, refs)]
 
