@@ -57,7 +57,7 @@ class ReportTest(support.RenderedEverything, unittest.TestCase):
                 if refs.table(name) and not name.startswith("espresso."):
                     hand[c["status"]] += 1
         rows = support.read_html(self.html)[0]["score"]
-        self.assertEqual(rows[0], ["paper", "reproduced", "calibrated", "xfail", "failed", "not run"])
+        self.assertEqual(rows[0], ["paper", "reproduced", "calibrated", "xfail", "failed", "not run", "proxy"])
         total = dict(zip(rows[0], rows[-1]))
         self.assertEqual(total["paper"], "all")
         self.assertGreater(hand["PASS"], 0)
