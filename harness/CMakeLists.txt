@@ -4,6 +4,7 @@ file(GLOB harness_srcs CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/protocols/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/measure/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/plan/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/snapshot/*.cpp)
 list(REMOVE_ITEM harness_srcs ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 if(harness_srcs)

@@ -11,7 +11,6 @@
 namespace cytosol::harness {
 namespace {
 
-const std::vector<std::string> kTiers = {"quick", "full"};
 const std::vector<std::string> kEffects = {"fluid",     "walls",    "membrane",   "particles",
                                            "coupling",  "confinement", "external"};
 
@@ -174,13 +173,17 @@ const std::vector<TopKey>& case_keys() {
       {"title", "string", "one line saying what it measures", true},
       {"source", "string", "the table, figure or section of the paper it reproduces", true},
       {"protocol", "string", "the computational experiment (see the protocol list below)", true},
-      {"effects", "list of strings", "the effects the scene builds: fluid, walls, membrane, "
-                                     "particles, coupling, confinement, external", true},
+      {"effects", "list of strings",
+       "the effects the scene builds: fluid, walls, membrane, "
+       "particles, coupling, confinement, external",
+       true},
       {"parameters", "object", "protocol parameters (see the protocol's table)", false},
       {"sweep", "object", "parameter -> list of values; the run covers their cartesian product",
        false},
       {"points", "list", "explicit parameter objects, each crossed with the sweep", false},
-      {"tiers", "object", "`quick` (ctest) and `full` (nightly): parameters/sweep/points per tier",
+      {"tiers", "object",
+       "`quick` (ctest), `nightly` (ci/nightly: the points that decide the checks, within 8 h on 2 "
+       "cores) and `full` (the paper's whole study): parameters/sweep/points per tier",
        true},
       {"assumed", "list", "every value the paper does not give: {key, value, why}", false},
       {"checks", "list", "measured against reference (see the check keys)", true},
@@ -258,10 +261,9 @@ Case parse_case(const json& doc, const std::string& path, const References& refs
     c.points = doc["points"];
   }
   const json& tiers = doc["tiers"];
-  if (!tiers.is_object()) fail(path, "tiers", "expected an object with quick and full");
+  if (!tiers.is_object()) fail(path, "tiers", "expected an object with tiers " + tier_list());
   for (const auto& [t, spec] : tiers.items()) {
-    if (std::find(kTiers.begin(), kTiers.end(), t) == kTiers.end())
-      fail(path, "tiers." + t, "unknown tier (expected quick or full)");
+    if (!is_tier(t)) fail(path, "tiers." + t, "unknown tier (expected " + tier_list() + ")");
     if (!spec.is_object()) fail(path, "tiers." + t, "expected an object");
     require_only(spec, tier_keys(), path, "tiers." + t + ".");
     if (spec.contains("parameters"))
@@ -294,6 +296,23 @@ Case parse_case(const json& doc, const std::string& path, const References& refs
   // Every point of every tier must resolve: bad input is refused before anything runs.
   for (const auto& [t, spec] : tiers.items()) (void)spec, resolve_points(c, t, json::object());
   return c;
+}
+
+const std::vector<std::string>& tier_names() {
+  static const std::vector<std::string> names = {"quick", "nightly", "full"};
+  return names;
+}
+
+bool is_tier(const std::string& name) {
+  return std::find(tier_names().begin(), tier_names().end(), name) != tier_names().end();
+}
+
+std::string tier_list() {
+  const auto& n = tier_names();
+  std::string list;
+  for (std::size_t i = 0; i < n.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == n.size() ? " or " : ", ") + n[i];
+  return list;
 }
 
 Case load_case(const std::string& path, const References& refs) {

@@ -45,6 +45,11 @@ struct TopKey {
 const std::vector<TopKey>& case_keys();
 const std::vector<TopKey>& check_keys();
 
+// The tiers a case may define: quick (ctest), nightly (ci/nightly), full (the whole study).
+const std::vector<std::string>& tier_names();
+bool is_tier(const std::string& name);
+std::string tier_list();  // "quick, nightly or full", for messages
+
 // Parses and validates; throws CaseError naming the file, the key and what was expected.
 Case load_case(const std::string& path, const References& refs);
 Case parse_case(const json& doc, const std::string& path, const References& refs);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "harness/io/atomic_file.hpp"
+#include "harness/termination.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace cytosol::harness {
@@ -98,7 +99,8 @@ void PointCheckpoint::boundary(const Scene& scene, std::string_view stage, const
   const bool by_steps = every_.steps > 0 && since >= every_.steps;
   const bool by_wall =
       every_.wall_s > 0 && std::chrono::duration<double>(now - last_save_).count() >= every_.wall_s;
-  if (!by_steps && !by_wall) return;
+  const bool terminated = termination_requested();
+  if (!by_steps && !by_wall && !terminated) return;
   std::ostringstream state;
   scene.save_state(state);
   const std::string bytes = std::move(state).str();
@@ -112,6 +114,9 @@ void PointCheckpoint::boundary(const Scene& scene, std::string_view stage, const
   last_save_ = now;
   last_save_step_ = scene.world.step;
   ++saves_;
+  if (terminated)
+    throw Terminated("SIGTERM: checkpoint " + path_ + " saved at step " +
+                     std::to_string(scene.world.step));
 }
 
 void PointCheckpoint::discard() {

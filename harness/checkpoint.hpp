@@ -68,7 +68,8 @@ class PointCheckpoint {
   // When a checkpoint of `stage` waits: loads the scene from it (CheckpointError when the
   // scene does not match) and returns the loop state, once; else null.
   json resume(Scene& scene, std::string_view stage);
-  // At a loop boundary: saves the scene and `loop_state` when the interval has passed.
+  // At a loop boundary: saves the scene and `loop_state` when the interval has passed, or
+  // when SIGTERM arrived (harness/termination.hpp), and then throws Terminated.
   void boundary(const Scene& scene, std::string_view stage, const json& loop_state);
   // The point finished: its checkpoint is no longer needed.
   void discard();

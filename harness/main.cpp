@@ -7,8 +7,11 @@
 
 #include "harness/case_file.hpp"
 #include "harness/docs.hpp"
+#include "harness/merge.hpp"
 #include "harness/mesh_command.hpp"
+#include "harness/plan/plan.hpp"
 #include "harness/runner.hpp"
+#include "harness/termination.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -17,17 +20,21 @@ using namespace cytosol::harness;
 const std::string kSource = CYTOSOL_SOURCE_DIR;
 
 int usage() {
-  std::cerr << "usage:\n"
-               "  cytosol list [CASES_DIR]\n"
-               "  cytosol validate CASE.json...\n"
-               "  cytosol run CASE.json [--tier quick|full] [--out DIR] [--set key=value]... "
-               "[--label NAME]\n"
-               "              [--only key=value]... [--skip-if-unknown] [--quiet] [--resume]\n"
-               "              [--checkpoint-every-s S] [--checkpoint-every-steps N]\n"
-               "              [--snapshot-every-us T] [--snapshot-fluid box|none|slab_z|...]\n"
-               "  cytosol compare RESULTS_DIR [--cases DIR]\n"
-               "  cytosol mesh sphere|rbc [--nodes N] [--radius R_um] --out FILE\n"
-               "  cytosol schema        (the case format's key tables, for docs/cases.md)\n";
+  std::cerr
+      << "usage:\n"
+         "  cytosol list [CASES_DIR]\n"
+         "  cytosol validate CASE.json...\n"
+         "  cytosol run CASE.json [--tier quick|nightly|full] [--out DIR] [--set key=value]... "
+         "[--label NAME]\n"
+         "              [--only key=value]... [--skip-if-unknown] [--quiet] [--resume]\n"
+         "              [--checkpoint-every-s S] [--checkpoint-every-steps N]\n"
+         "              [--snapshot-every-us T] [--snapshot-fluid box|none|slab_z|...]\n"
+         "  cytosol compare RESULTS_DIR [--cases DIR]\n"
+         "  cytosol plan [CASE.json...] --tier quick|nightly|full [--set key=value]... [--rates "
+         "FILE] [--json]\n"
+         "  cytosol merge PARTS_DIR --out FILE.json|DIR [--cases DIR]\n"
+         "  cytosol mesh sphere|rbc [--nodes N] [--radius R_um] --out FILE\n"
+         "  cytosol schema        (the case format's key tables, for docs/cases.md)\n";
   return 2;
 }
 
@@ -85,6 +92,25 @@ json parse_value(const std::string& text) {
   }
 }
 
+// The value after option args[i], stepping i past it.
+std::string value_after(const std::vector<std::string>& args, std::size_t& i) {
+  if (i + 1 >= args.size()) throw CaseError(args[i] + ": expected a value after it");
+  return args[++i];
+}
+
+std::string tier_option(const std::string& tier) {
+  if (!is_tier(tier)) throw CaseError("--tier: expected " + tier_list() + ", got " + tier);
+  return tier;
+}
+
+// --set or --only key=value into `into`.
+void put_key_value(const std::string& option, const std::string& kv, json& into) {
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw CaseError(option + " " + kv + ": expected key=value");
+  into[kv.substr(0, eq)] = parse_value(kv.substr(eq + 1));
+}
+
 // A number >= 0 for an interval option (checkpoints, snapshots); `zero` says what 0 means.
 double interval_option(const std::string& option, const std::string& text,
                        const std::string& zero = "off") {
@@ -105,13 +131,9 @@ int run(const std::vector<std::string>& args) {
   std::string path;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw CaseError(a + ": expected a value after it");
-      return args[++i];
-    };
+    auto next = [&] { return value_after(args, i); };
     if (a == "--tier") {
-      o.tier = next();
-      if (o.tier != "quick" && o.tier != "full") throw CaseError("--tier: expected quick or full, got " + o.tier);
+      o.tier = tier_option(next());
     } else if (a == "--out") {
       o.out_dir = next();
     } else if (a == "--label") {
@@ -135,10 +157,7 @@ int run(const std::vector<std::string>& args) {
       o.snapshots.on = true;
       o.snapshots.fluid = cytosol::harness::fluid_view(next(), a);
     } else if (a == "--set" || a == "--only") {
-      const std::string kv = next();
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) throw CaseError(a + " " + kv + ": expected key=value");
-      (a == "--set" ? o.overrides : o.only)[kv.substr(0, eq)] = parse_value(kv.substr(eq + 1));
+      put_key_value(a, next(), a == "--set" ? o.overrides : o.only);
     } else if (path.empty() && a.rfind("--", 0) != 0) {
       path = a;
     } else {
@@ -146,7 +165,43 @@ int run(const std::vector<std::string>& args) {
     }
   }
   if (path.empty()) return usage();
+  stop_at_checkpoint_on_sigterm();
   return run_case(path, kSource + "/reference", o);
+}
+
+// `cytosol plan`: exit 0 within the tier's budget (or it has none), 1 over it, 2 bad input.
+int plan(const std::vector<std::string>& args) {
+  std::vector<std::string> cases;
+  std::string tier, rates = kSource + "/bench/rates.json";
+  bool as_json = false;
+  json overrides = json::object();
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto next = [&] { return value_after(args, i); };
+    if (a == "--tier") {
+      tier = tier_option(next());
+    } else if (a == "--rates") {
+      rates = next();
+    } else if (a == "--json") {
+      as_json = true;
+    } else if (a == "--set") {
+      put_key_value(a, next(), overrides);
+    } else if (a.rfind("--", 0) != 0) {
+      cases.push_back(a);
+    } else {
+      throw CaseError(a + ": unknown option");
+    }
+  }
+  if (tier.empty()) throw CaseError("plan: --tier " + tier_list() + " is required");
+  if (cases.empty())
+    for (const auto& f : case_files(kSource + "/cases")) cases.push_back(f.string());
+  const TierPlan p =
+      plan_tier(cases, tier, overrides, load_rates(rates), References(kSource + "/reference"));
+  if (as_json)
+    std::cout << to_json(p).dump(1) << "\n";
+  else
+    print_plan(p, std::cout);
+  return p.over_budget() ? 1 : 0;
 }
 
 }  // namespace
@@ -164,6 +219,16 @@ int main(int argc, char** argv) {
     if (cmd == "schema") {
       std::cout << case_format_markdown();
       return 0;
+    }
+    if (cmd == "plan") return plan(args);
+    if (cmd == "merge") {
+      if (args.size() < 3 || args[1] != "--out") return usage();
+      std::string cases = kSource + "/cases";
+      if (args.size() == 5 && args[3] == "--cases")
+        cases = args[4];
+      else if (args.size() != 3)
+        return usage();
+      return merge_results(args[0], args[2], cases, kSource + "/reference");
     }
     if (cmd == "compare") {
       if (args.empty()) return usage();

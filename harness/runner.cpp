@@ -2,48 +2,20 @@
 
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
-#include <set>
 
 #include "harness/case_file.hpp"
 #include "harness/checks.hpp"
 #include "harness/io/atomic_file.hpp"
+#include "harness/result.hpp"
+#include "harness/termination.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace cytosol::harness {
 namespace {
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
-json cost_json(double wall_s, std::int64_t steps, double node_updates,
-               const std::map<std::string, double>& by_effect) {
-  json j = {{"wall_s", wall_s}, {"steps", steps}, {"by_effect_s", by_effect}};
-  j["mlups"] = node_updates > 0 && wall_s > 0 ? json(node_updates / wall_s / 1e6) : json();
-  return j;
-}
-
-void print_checks(const std::string& name, const std::vector<CheckResult>& checks) {
-  for (const auto& c : checks) {
-    std::printf("  %-6s %-40s", to_string(c.status).c_str(), c.name.c_str());
-    if (c.measured) std::printf(" measured %.5g", *c.measured);
-    if (c.reference) std::printf(" reference %.5g", *c.reference);
-    if (c.bounds) std::printf(" bounds [%.5g, %.5g]", c.bounds->first, c.bounds->second);
-    if (!c.unit.empty()) std::printf(" %s", c.unit.c_str());
-    if (!c.at.empty()) std::printf("  at %s", c.at.dump().c_str());
-    if (!c.detail.empty()) std::printf("  (%s)", c.detail.c_str());
-    std::printf("\n");
-  }
-  std::printf("%s: %zu checks\n", name.c_str(), checks.size());
-}
 
 // The result is <base>.json; its checkpoints are <base>.checkpoint.json and <base>.point<i>.ckpt.
 std::string result_base(const std::string& dir, const std::string& name, const std::string& tier,
@@ -87,8 +59,6 @@ SnapshotRequest snapshots_of(const Case& c, const RunOptions& o) {
   return r;
 }
 
-int exit_code(Status s) { return s == Status::pass ? 0 : s == Status::error ? 3 : 1; }
-
 // The points --only asks for, or all of them.
 std::vector<json> only_matching(std::vector<json> points, const Case& c, const RunOptions& o) {
   if (o.only.empty()) return points;
@@ -102,6 +72,13 @@ std::vector<json> only_matching(std::vector<json> points, const Case& c, const R
   if (points.empty())
     throw CaseError(c.path + ": no point of tier " + o.tier + " matches --only " + o.only.dump());
   return points;
+}
+
+// SIGTERM: the finished points are in the run's checkpoint, the running point's state in its own.
+int stopped_by_sigterm(const std::string& name, const std::string& where) {
+  std::cerr << "cytosol: " << name << ": stopped by SIGTERM (" << where
+            << "); run again with --resume to continue\n";
+  return kExitTerminated;
 }
 
 }  // namespace
@@ -153,25 +130,9 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
   const std::string run_checkpoint = base + ".checkpoint.json";
   const CheckpointIdentity run_id{c.name, fnv1a_hex(json(points).dump()), result["commit"].get<std::string>()};
   json done = json::array();
-  std::set<std::string> effects;
-  double total_wall = 0, total_updates = 0;
-  std::int64_t total_steps = 0;
-  std::map<std::string, double> total_by_effect;
-  // Totals over the finished points, from what each point's entry records.
-  auto account = [&](const json& point) {
-    const json& cost = point.at("cost");
-    const double wall = cost.at("wall_s").get<double>();
-    for (const auto& e : point.at("effects")) effects.insert(e.get<std::string>());
-    total_wall += wall;
-    total_steps += cost.at("steps").get<std::int64_t>();
-    // MLUPS times wall time: the node updates the point's cost records.
-    if (!cost.at("mlups").is_null()) total_updates += cost.at("mlups").get<double>() * 1e6 * wall;
-    for (const auto& [k, v] : cost.at("by_effect_s").items()) total_by_effect[k] += v.get<double>();
-  };
   try {
     if (o.resume && std::filesystem::exists(run_checkpoint)) {
       done = finished_points(run_checkpoint, run_id, points);
-      for (const auto& point : done) account(point);
       std::fprintf(stderr, "cytosol: resuming %s: %zu of %zu points already finished\n", c.name.c_str(),
                    done.size(), points.size());
     }
@@ -185,6 +146,8 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
   std::string error;
   int code = 0;
   for (std::size_t i = done.size(); i < points.size(); ++i) {
+    if (termination_requested())
+      return stopped_by_sigterm(c.name, "before point " + std::to_string(i));
     Progress progress(c.name + " [" + std::to_string(i + 1) + "/" + std::to_string(points.size()) + "]",
                       o.progress);
     const auto t0 = std::chrono::steady_clock::now();
@@ -201,6 +164,8 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
     } catch (const CheckpointError& e) {
       std::cerr << "cytosol: " << e.what() << "\n";
       return 2;
+    } catch (const Terminated& e) {
+      return stopped_by_sigterm(c.name, e.what());
     } catch (const BadInput& e) {
       std::cerr << "cytosol: " << c.path << ": point " << points[i].dump() << ": " << e.what() << "\n";
       return 2;
@@ -226,36 +191,20 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
                     {"cost", cost_json(wall, out.steps, out.fluid_node_updates, out.by_effect_s)}});
     if (const std::string pvd = series.collection(); !pvd.empty())
       done.back()["snapshots"] = {{"collection", pvd}, {"moments", series.moments()}};
-    account(done.back());
     write_atomically(run_checkpoint, [&](std::ostream& s) {
       s << json{{"header", checkpoint_header("run", run_id)}, {"points", done}}.dump() << "\n";
     });
     checkpoint->discard();
   }
-  auto checks = evaluate_checks(c, refs, done);
-  if (code)
-    for (auto& k : checks)
-      if (k.status == Status::skip) {
-        k.status = Status::error;
-        k.detail = "not measured: the run stopped early";
-      }
-  Status status = code ? Status::error : overall(checks);
-  json jc = json::array();
-  for (const auto& k : checks) jc.push_back(to_json(k));
-  result["effects"] = effects;
-  result["points"] = done;
-  result["checks"] = jc;
-  result["cost"] = cost_json(total_wall, total_steps, total_updates, total_by_effect);
-  if (c.protocol->summarize && !done.empty()) result["summary"] = c.protocol->summarize(done);
-  result["status"] = to_string(status);
-  if (!error.empty()) result["error"] = error;
+  const auto checks = complete_result(result, c, refs, done, error, "the run stopped early");
   const std::string path = base + ".json";
   write_atomically(path, [&](std::ostream& s) { s << result.dump(1) << "\n"; });
   if (!code) std::filesystem::remove(run_checkpoint);  // every point is in the result now
   print_checks(c.name, checks);
-  std::printf("%s: %s in %.1f s -> %s\n", c.name.c_str(), to_string(status).c_str(), total_wall,
+  std::printf("%s: %s in %.1f s -> %s\n", c.name.c_str(),
+              result["status"].get<std::string>().c_str(), result["cost"]["wall_s"].get<double>(),
               path.c_str());
-  return code ? code : exit_code(status);
+  return code ? code : exit_code(overall(checks));
 }
 
 int compare_results(const std::string& results_dir, const std::string& cases_dir,

@@ -28,7 +28,9 @@ struct RunOptions {
   SnapshotRequest snapshots;
 };
 
-// Exit status: 0 all checks pass, 1 a check failed, 2 bad input, 3 unstable.
+// Exit status: 0 all checks pass, 1 a check failed, 2 bad input, 3 unstable, 4 (kExitTerminated)
+// stopped by SIGTERM with its checkpoints saved, to be continued with --resume.
+constexpr int kExitTerminated = 4;
 int run_case(const std::string& case_path, const std::string& reference_dir, const RunOptions& o);
 // `cytosol compare`: re-diffs stored results against the current cases and references.
 int compare_results(const std::string& results_dir, const std::string& cases_dir,

@@ -10,7 +10,7 @@ from pathlib import Path
 import pandas as pd
 
 STATUSES = ("PASS", "FAIL", "ERROR", "SKIP", "XFAIL", "XPASS")
-TIER_ORDER = ("quick", "full")
+TIER_ORDER = ("quick", "nightly", "full")
 # The catalogue's order (DESIGN.md, "The catalogue"); other cases follow alphabetically.
 CASE_ORDER = ("empty_channel_viscosity", "stokes_drag_box_sweep", "phi_overlap", "conservative_only_viscosity",
               "parallel_plates", "drag_in_suspension", "rbc_stretching", "rbc_release")

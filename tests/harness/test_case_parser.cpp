@@ -147,8 +147,8 @@ TEST(CaseParser, RefusesBadValueInsideASweep) {
 
 TEST(CaseParser, RefusesUnknownTier) {
   json d = valid();
-  d["tiers"]["nightly"] = json::object();
-  expect_refused(d, {"tiers.nightly"});
+  d["tiers"]["weekly"] = json::object();
+  expect_refused(d, {"tiers.weekly", "quick, nightly or full"});
 }
 
 TEST(CaseParser, RefusesAssumptionWithoutReason) {

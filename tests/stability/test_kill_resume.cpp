@@ -207,6 +207,29 @@ TEST_F(KillAndResume, DragKilledInTheSuspensionResumesWithTheEmptyBoxsOutcome) {
                   "drag_in_suspension.quick.json", kDragRel);
 }
 
+// SIGTERM, what a batch system sends before a time limit or a preemption: with no interval set,
+// the run saves its point's checkpoint at the next loop boundary, writes no result and exits 4;
+// --resume then gives the uninterrupted result bit for bit.
+TEST_F(KillAndResume, SigtermSavesTheCheckpointAndExitsFour) {
+  const std::vector<std::string> longer = {
+      "--set", "steps=20000", "--set", "sample_every=500", "--checkpoint-every-s", "0"};
+  ASSERT_LE(run(kCase, dir_ / "whole", longer), 1);
+  const pid_t pid = start(kCase, dir_ / "cut", longer);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // inside its 20,000 steps
+  kill(pid, SIGTERM);
+  ASSERT_EQ(wait_for(pid), 4) << read_text(dir_ / "cut.log");
+  EXPECT_TRUE(fs::exists(dir_ / "cut" / "long_run_drift.quick.point0.ckpt"));
+  EXPECT_FALSE(fs::exists(dir_ / "cut" / "long_run_drift.quick.json"));
+  std::vector<std::string> resume = longer;
+  resume.push_back("--resume");
+  ASSERT_LE(run(kCase, dir_ / "cut", resume), 1);
+  const std::string log = read_text(dir_ / "cut.log");
+  EXPECT_NE(log.find("stopped by SIGTERM"), std::string::npos) << log;
+  EXPECT_NE(log.find("resuming from"), std::string::npos) << log;
+  expect_same_points(read_json(dir_ / "whole" / "long_run_drift.quick.json"),
+                     read_json(dir_ / "cut" / "long_run_drift.quick.json"), 0);
+}
+
 TEST_F(KillAndResume, AForeignCheckpointIsRefusedWithExitTwo) {
   const std::vector<std::string> every = {"--checkpoint-every-steps", "2000"};
   const pid_t pid = start(kCase, dir_ / "cut", every);
