@@ -48,3 +48,10 @@ add_test(NAME snapshots.vtk COMMAND /usr/bin/python3 -m unittest test_snapshots
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/snapshots)
 set_tests_properties(snapshots.vtk PROPERTIES ENVIRONMENT CYTOSOL=$<TARGET_FILE:cytosol>
                      LABELS snapshots TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The cluster path (issue 31, label `cluster`): a one-node Slurm on this machine runs a tier as a
+# job array, merges it and requeues a task mid-point (tests/cluster/test_slurm.sh; it installs
+# Slurm if missing; CYTOSOL_SKIP_SLURM=1 skips it).
+add_test(NAME cluster.slurm COMMAND ${CMAKE_SOURCE_DIR}/tests/cluster/test_slurm.sh)
+set_tests_properties(cluster.slurm PROPERTIES ENVIRONMENT CYTOSOL=$<TARGET_FILE:cytosol>
+                     LABELS cluster TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
