@@ -91,16 +91,8 @@ int merge_one(const Case& c, const std::string& tier, const std::vector<Part>& p
     else
       missing.push_back({{"parameters", point}, {"why", why_missing(point, parts)}});
   }
-  json result = {{"case", c.name},
-                 {"title", c.title},
-                 {"source", c.source},
-                 {"tier", tier},
-                 {"protocol", c.protocol->name},
-                 {"commit", first["commit"]},
-                 {"date", utc_now()},
-                 {"assumed", c.assumed},
-                 {"overrides", first["overrides"]},
-                 {"merged_from", from}};
+  json result = result_head(c, tier, first["commit"].get<std::string>(), first["overrides"]);
+  result["merged_from"] = from;
   std::string error;
   if (!missing.empty()) {
     result["missing"] = missing;

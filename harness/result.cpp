@@ -5,22 +5,15 @@
 #include <set>
 
 namespace cytosol::harness {
+namespace {
 
+// The result's date: now, in UTC, ISO 8601.
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
   return buf;
 }
-
-json cost_json(double wall_s, std::int64_t steps, double node_updates,
-               const std::map<std::string, double>& by_effect) {
-  json j = {{"wall_s", wall_s}, {"steps", steps}, {"by_effect_s", by_effect}};
-  j["mlups"] = node_updates > 0 && wall_s > 0 ? json(node_updates / wall_s / 1e6) : json();
-  return j;
-}
-
-namespace {
 
 // The totals over the points, from what each point's cost entry records.
 json total_cost(const json& points) {
@@ -40,6 +33,26 @@ json total_cost(const json& points) {
 }
 
 }  // namespace
+
+json cost_json(double wall_s, std::int64_t steps, double node_updates,
+               const std::map<std::string, double>& by_effect) {
+  json j = {{"wall_s", wall_s}, {"steps", steps}, {"by_effect_s", by_effect}};
+  j["mlups"] = node_updates > 0 && wall_s > 0 ? json(node_updates / wall_s / 1e6) : json();
+  return j;
+}
+
+json result_head(const Case& c, const std::string& tier, const std::string& commit,
+                 const json& overrides) {
+  return {{"case", c.name},
+          {"title", c.title},
+          {"source", c.source},
+          {"tier", tier},
+          {"protocol", c.protocol->name},
+          {"commit", commit},
+          {"date", utc_now()},
+          {"assumed", c.assumed},
+          {"overrides", overrides}};
+}
 
 std::vector<CheckResult> complete_result(json& result, const Case& c, const References& refs,
                                          const json& points, const std::string& error,

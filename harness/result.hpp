@@ -12,6 +12,11 @@
 
 namespace cytosol::harness {
 
+// The result's first half: the case, its tier, the build, now, the case's assumptions and the
+// run's --set overrides.
+json result_head(const Case& c, const std::string& tier, const std::string& commit,
+                 const json& overrides);
+
 // Fills result's effects, points, checks, cost, summary, status (and error when `error` is
 // non-empty) from `points`, each {"parameters", "measured", "series", "effects", "cost", ...}.
 // With an error the run is incomplete: a check whose point is not among `points` is ERROR with
@@ -23,9 +28,6 @@ std::vector<CheckResult> complete_result(json& result, const Case& c, const Refe
 // The per-point and per-run cost entry: wall time, steps, seconds by effect, MLUPS.
 json cost_json(double wall_s, std::int64_t steps, double node_updates,
                const std::map<std::string, double>& by_effect);
-
-// The result's date: now, in UTC, ISO 8601.
-std::string utc_now();
 
 // Prints each check's line and the count, as `cytosol run` ends.
 void print_checks(const std::string& name, const std::vector<CheckResult>& checks);

@@ -120,10 +120,7 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
     return 2;
   }
   const References& refs = *loaded;
-  json result = {{"case", c.name},         {"title", c.title},       {"source", c.source},
-                 {"tier", o.tier},         {"protocol", c.protocol->name},
-                 {"commit", commit_id()},  {"date", utc_now()},      {"assumed", c.assumed},
-                 {"overrides", o.overrides}};
+  json result = result_head(c, o.tier, commit_id(), o.overrides);
   if (!o.label.empty()) result["label"] = o.label;
   if (!o.only.empty()) result["only"] = o.only;
   const std::string base = result_base(o.out_dir, c.name, o.tier, o.label);
