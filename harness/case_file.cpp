@@ -13,8 +13,6 @@
 namespace cytosol::harness {
 namespace {
 
-const std::vector<std::string> kTiers = {"quick", "full"};
-
 [[noreturn]] void fail(const std::string& path, const std::string& key, const std::string& what) {
   throw CaseError(path + ": " + key + ": " + what);
 }
@@ -189,6 +187,7 @@ Check parse_check(const json& j, const std::string& at, const Case& c, const Ref
   if (k.why.empty()) fail(c.path, at + "why", "every tolerance needs a reason");
   k.xfail = short_text(j, "xfail", kReasonChars, c.path, at);
   k.finding = finding_link(j, c.path, at);
+  k.proxy = short_text(j, "proxy", kReasonChars, c.path, at);
   if (!k.xfail.empty() && k.finding.empty())
     fail(c.path, at + "finding",
          "a known miss names the finding that measured it (\"<file>.md#<anchor>\")");
@@ -268,7 +267,9 @@ const std::vector<TopKey>& case_keys() {
       {"sweep", "object", "parameter -> list of values; the run covers their cartesian product",
        false},
       {"points", "list", "explicit parameter objects, each crossed with the sweep", false},
-      {"tiers", "object", "`quick` (ctest) and `full` (nightly): parameters/sweep/points per tier",
+      {"tiers", "object",
+       "`quick` (ctest), `nightly` (ci/nightly: the points that decide the checks, within 8 h on 2 "
+       "cores) and `full` (the paper's whole study): parameters/sweep/points per tier",
        true},
       {"assumed", "list", "every value the paper does not give: {key, value, why}", false},
       {"checks", "list", "measured against reference (see the check keys)", true},
@@ -304,6 +305,10 @@ const std::vector<TopKey>& check_keys() {
        false},
       {"finding", "string",
        "`<file>.md#<anchor>`: the entry of docs/findings/ with the measurements behind the check",
+       false},
+      {"proxy", "string",
+       "how the checked point differs from the paper's experiment (e.g. no DPs where the table has "
+       "them): the report scores it apart, never as a reproduction",
        false},
       {"for_each", "object",
        "key -> list of values (or \"sweep\": the case's sweep list of that parameter): one check "
@@ -374,10 +379,9 @@ Case parse_case(const json& written, const std::string& path, const References& 
     c.points = doc["points"];
   }
   const json& tiers = doc["tiers"];
-  if (!tiers.is_object()) fail(path, "tiers", "expected an object with quick and full");
+  if (!tiers.is_object()) fail(path, "tiers", "expected an object with tiers " + tier_list());
   for (const auto& [t, spec] : tiers.items()) {
-    if (std::find(kTiers.begin(), kTiers.end(), t) == kTiers.end())
-      fail(path, "tiers." + t, "unknown tier (expected quick or full)");
+    if (!is_tier(t)) fail(path, "tiers." + t, "unknown tier (expected " + tier_list() + ")");
     if (!spec.is_object()) fail(path, "tiers." + t, "expected an object");
     require_only(spec, tier_keys(), path, "tiers." + t + ".");
     if (spec.contains("parameters"))
@@ -419,6 +423,23 @@ Case parse_case(const json& written, const std::string& path, const References& 
   // Every point of every tier must resolve: bad input is refused before anything runs.
   for (const auto& [t, spec] : tiers.items()) (void)spec, resolve_points(c, t, json::object());
   return c;
+}
+
+const std::vector<std::string>& tier_names() {
+  static const std::vector<std::string> names = {"quick", "nightly", "full"};
+  return names;
+}
+
+bool is_tier(const std::string& name) {
+  return std::find(tier_names().begin(), tier_names().end(), name) != tier_names().end();
+}
+
+std::string tier_list() {
+  const auto& n = tier_names();
+  std::string list;
+  for (std::size_t i = 0; i < n.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == n.size() ? " or " : ", ") + n[i];
+  return list;
 }
 
 Case load_case(const std::string& path, const References& refs) {

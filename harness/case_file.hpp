@@ -20,6 +20,7 @@ struct Check {
   std::string why;
   std::string xfail;    // non-empty: a known miss, with its cause
   std::string finding;  // "<file>.md#<anchor>" in docs/findings/
+  std::string proxy;    // non-empty: the point is not the paper's experiment, and how it differs
   // An ordering check: over the matching points sorted by `along`, the measure
   // must rise ("increasing") or fall ("decreasing") strictly.
   std::string along, order;
@@ -54,6 +55,11 @@ struct TopKey {
 };
 const std::vector<TopKey>& case_keys();
 const std::vector<TopKey>& check_keys();
+
+// The tiers a case may define: quick (ctest), nightly (ci/nightly), full (the whole study).
+const std::vector<std::string>& tier_names();
+bool is_tier(const std::string& name);
+std::string tier_list();  // "quick, nightly or full", for messages
 
 // Parses and validates; throws CaseError naming the file, the key and what was expected.
 Case load_case(const std::string& path, const References& refs);
