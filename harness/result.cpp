@@ -32,6 +32,14 @@ json total_cost(const json& points) {
   return cost_json(wall, steps, updates, by_effect);
 }
 
+// Each parameter's and measure's unit ("" where it has none), as the protocol declares it.
+json units_of(const ProtocolSpec& p) {
+  json u = {{"parameters", json::object()}, {"measures", json::object()}};
+  for (const auto& k : p.parameters) u["parameters"][k.key] = k.unit;
+  for (const auto& m : p.measures) u["measures"][m.name] = m.unit;
+  return u;
+}
+
 }  // namespace
 
 json cost_json(double wall_s, std::int64_t steps, double node_updates,
@@ -51,7 +59,8 @@ json result_head(const Case& c, const std::string& tier, const std::string& comm
           {"commit", commit},
           {"date", utc_now()},
           {"assumed", c.assumed},
-          {"overrides", overrides}};
+          {"overrides", overrides},
+          {"units", units_of(*c.protocol)}};
 }
 
 std::vector<CheckResult> complete_result(json& result, const Case& c, const References& refs,

@@ -12,8 +12,8 @@
 
 namespace cytosol::harness {
 
-// The result's first half: the case, its tier, the build, now, the case's assumptions and the
-// run's --set overrides.
+// The result's first half: the case, its tier, the build, now, the case's assumptions, the
+// run's --set overrides and the units of the protocol's parameters and measures.
 json result_head(const Case& c, const std::string& tier, const std::string& commit,
                  const json& overrides);
 

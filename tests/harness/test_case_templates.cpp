@@ -20,7 +20,7 @@ const References& refs() {
 json base_case(const std::string& name) {
   json d = json::parse(R"({
     "title": "t", "source": "s", "protocol": "mirrored_couette",
-    "effects": ["fluid", "walls", "external"],
+    "effects": ["fluid", "layer_force"],
     "parameters": {"channel_height_um": 9, "width_um": 4.0},
     "sweep": {"dt_us": [0.05, 0.1]},
     "tiers": {"quick": {"sweep": {"dt_us": [0.05]}}, "full": {}},
