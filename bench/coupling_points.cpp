@@ -55,9 +55,10 @@ void run(benchmark::State& state, Coupled& c) {
     state.ResumeTiming();
   }
   const auto points = static_cast<double>(c.world.points[0].size());
-  state.counters["points/s"] = benchmark::Counter(points, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["ns/point"] =
-      benchmark::Counter(points * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["points/s"] =
+      benchmark::Counter(points, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["ns/point"] = benchmark::Counter(
+      points * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["threads"] = omp_get_max_threads();
   state.SetComplexityN(static_cast<std::int64_t>(points));
 }
@@ -71,7 +72,11 @@ void BM_CouplingCells(benchmark::State& state) {
   Coupled c(10.0 * side, make_cell_points(make_rbc(), centres, "rbc"));
   run(state, c);
 }
-BENCHMARK(BM_CouplingCells)->RangeMultiplier(10)->Range(1, 1000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CouplingCells)
+    ->RangeMultiplier(10)
+    ->Range(1, 1000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_CouplingSuspension(benchmark::State& state, bool implicit) {
   constexpr double r_h = 0.5, phi = 0.5;

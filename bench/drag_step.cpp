@@ -28,9 +28,8 @@ Params defaults(const std::string& protocol, double box_um, double phi,
 
 void BM_DragStepEmptyBox(benchmark::State& state) {
   const Params p = defaults("drag_sphere", double(state.range(0)), 0.0);
-  bench::time_scene_steps(state, [&](Scene& scene) -> const Fluid& {
-    return *add_dragged_sphere(scene, p).fluid;
-  });
+  bench::time_scene_steps(
+      state, [&](Scene& scene) -> const Fluid& { return *add_dragged_sphere(scene, p).fluid; });
 }
 
 // Arguments: L; the sphere's grip on the DPs (outer_gamma_dpd, nN s/m); the DP-fluid friction
@@ -49,7 +48,12 @@ void BM_DragStepInSuspension(benchmark::State& state) {
 }
 
 // Argument: the cube side L in um (1 um grid, the paper's sphere R = 3 um, 304 nodes).
-BENCHMARK(BM_DragStepEmptyBox)->ArgName("L_um")->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DragStepEmptyBox)
+    ->ArgName("L_um")
+    ->Arg(50)
+    ->Arg(100)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 // L = 24: near the quick tier's box, phi = 0.5, r_h = 0.5 um (about 13,000 DPs); the case's
 // model (no grip, 0.5 nN s/m) and the probes of drag_in_suspension's notes (f) and (g).
 BENCHMARK(BM_DragStepInSuspension)

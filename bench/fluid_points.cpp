@@ -35,7 +35,8 @@ void BM_FluidPoints(benchmark::State& state) {
                   3.0 * Vec3(sin_t * std::cos(phi), sin_t * std::sin(phi), cos_t));
     }
   } else {
-    for (int i = 0; i < 64 * 64 * 64; ++i) x.push_back(64.0 * Vec3(unit(rng), unit(rng), unit(rng)));
+    for (int i = 0; i < 64 * 64 * 64; ++i)
+      x.push_back(64.0 * Vec3(unit(rng), unit(rng), unit(rng)));
   }
   std::vector<Vec3> u(x.size()), F(x.size(), Vec3(1e-6, 0, 0));
   cytosol::PointStencils at;

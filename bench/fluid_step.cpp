@@ -17,7 +17,8 @@ using cytosol::Precision;
 
 void BM_FluidStep(benchmark::State& state) {
   FluidParams p;
-  p.n = {static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2))};
+  p.n = {static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+         static_cast<int>(state.range(2))};
   p.precision = state.range(3) == 64 ? Precision::f64 : Precision::f32;
   p.walls[2].present = state.range(4) != 0;
   auto fluid = cytosol::make_fluid(p);

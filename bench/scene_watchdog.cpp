@@ -43,8 +43,10 @@ std::unique_ptr<Scene> rbc_scene() {
   const Vec3 centres[] = {centre};
   s->world.points.push_back(make_cell_points(rbc, centres, "rbc"));
   s->add(std::make_unique<MembraneEffect>(MembraneModel(rbc, paper_rbc_params()), 1, 1));
-  s->add(std::make_unique<particles::ParticleEffect>(0, particles::paper_particles(kR_h, 10.0, "soft_sphere")));
-  s->add(std::make_unique<confinement::ConfinementEffect>(0, 1, rbc, 1, confinement::inner_confinement(kR_h)));
+  s->add(std::make_unique<particles::ParticleEffect>(
+      0, particles::paper_particles(kR_h, 10.0, "soft_sphere")));
+  s->add(std::make_unique<confinement::ConfinementEffect>(0, 1, rbc, 1,
+                                                          confinement::inner_confinement(kR_h)));
   auto& coupling = s->add(std::make_unique<FrictionCoupling>(fluid, LatticeUnits(1.0, 0.05, 1.0)));
   coupling.couple(0, 1.0);
   coupling.couple(1, 1.0);

@@ -19,7 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const auto cut = bytes.find('\0');
       const std::string prefix = (fuzz::scratch_dir() / "P").string();
       fuzz::write_input("Pnodes.dat", bytes.substr(0, cut));
-      fuzz::write_input("Ptriangles.dat", cut == std::string_view::npos ? "" : bytes.substr(cut + 1));
+      fuzz::write_input("Ptriangles.dat",
+                        cut == std::string_view::npos ? "" : bytes.substr(cut + 1));
       m = read_mesh(prefix);
     } else {
       m = read_mesh(fuzz::write_input("mesh.off", bytes));

@@ -7,7 +7,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace cytosol::harness;
-  const std::string path = cytosol::fuzz::write_input("seeding.txt", {reinterpret_cast<const char*>(data), size});
+  const std::string path =
+      cytosol::fuzz::write_input("seeding.txt", {reinterpret_cast<const char*>(data), size});
   try {
     read_seeding(path);
   } catch (const SeedingFileError&) {

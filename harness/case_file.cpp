@@ -181,7 +181,8 @@ Check parse_check(const json& j, const std::string& at, const Case& c, const Ref
   k.measure = get_string(j, "measure", c.path, at);
   if (std::none_of(c.protocol->measures.begin(), c.protocol->measures.end(),
                    [&](const MeasureSpec& m) { return m.name == k.measure; }))
-    fail(c.path, at + "measure", "protocol " + c.protocol->name + " measures no '" + k.measure + "'");
+    fail(c.path, at + "measure",
+         "protocol " + c.protocol->name + " measures no '" + k.measure + "'");
   k.name = j.contains("name") ? get_string(j, "name", c.path, at) : k.measure;
   k.why = short_text(j, "why", kReasonChars, c.path, at);
   if (k.why.empty()) fail(c.path, at + "why", "every tolerance needs a reason");
@@ -215,24 +216,29 @@ Check parse_check(const json& j, const std::string& at, const Case& c, const Ref
   };
   if (j.contains("bounds")) k.bounds = read_bounds(j["bounds"], at + "bounds");
   const bool ref_bounds = !k.reference.empty() && refs.at(k.reference).contains("bounds");
-  if (ref_bounds && !k.bounds) k.bounds = read_bounds(refs.at(k.reference)["bounds"], at + "reference");
+  if (ref_bounds && !k.bounds)
+    k.bounds = read_bounds(refs.at(k.reference)["bounds"], at + "reference");
   k.along = get_string(j, "along", c.path, at);
   k.order = get_string(j, "order", c.path, at);
   if (!k.along.empty() || !k.order.empty()) {
     if (!find_key(c.protocol->parameters, k.along))
       fail(c.path, at + "along", "expected a parameter of protocol " + c.protocol->name);
     if (k.order != "increasing" && k.order != "decreasing" && k.order != "constant")
-      fail(c.path, at + "order", "expected increasing, decreasing or constant, got \"" + k.order + "\"");
+      fail(c.path, at + "order",
+           "expected increasing, decreasing or constant, got \"" + k.order + "\"");
     if (!k.reference.empty() || k.bounds || k.n_sigma)
       fail(c.path, at + "order", "an ordering check takes no reference, bounds or n_sigma");
     if ((k.order == "constant") != bool(k.rel || k.abs))
-      fail(c.path, at + "order", "constant takes rel or abs (against the first point along `along`); increasing and decreasing take no tolerance");
+      fail(c.path, at + "order",
+           "constant takes rel or abs (against the first point along `along`); increasing and "
+           "decreasing take no tolerance");
     return k;
   }
   const bool has_tol = k.rel || k.abs || k.n_sigma;
   if (!k.bounds && k.reference.empty())
     fail(c.path, at + "reference", "a check needs a reference or bounds");
-  if (!k.bounds && !has_tol) fail(c.path, at + "rel", "a check against a value needs rel, abs or n_sigma");
+  if (!k.bounds && !has_tol)
+    fail(c.path, at + "rel", "a check against a value needs rel, abs or n_sigma");
   return k;
 }
 
@@ -386,7 +392,8 @@ Case parse_case(const json& written, const std::string& path, const References& 
     require_only(spec, tier_keys(), path, "tiers." + t + ".");
     if (spec.contains("parameters"))
       check_parameters(spec["parameters"], *c.protocol, path, "tiers." + t + ".parameters");
-    if (spec.contains("sweep")) check_sweep(spec["sweep"], *c.protocol, path, "tiers." + t + ".sweep");
+    if (spec.contains("sweep"))
+      check_sweep(spec["sweep"], *c.protocol, path, "tiers." + t + ".sweep");
     if (spec.contains("points"))
       check_points(spec["points"], *c.protocol, path, "tiers." + t + ".points");
     if (spec.contains("snapshots")) {
@@ -493,7 +500,8 @@ bool point_matches(const json& point, const json& at) {
     if (!point.contains(k)) return false;
     const json& p = point[k];
     if (p.is_number() && v.is_number()) {
-      if (std::abs(p.get<double>() - v.get<double>()) > 1e-12 * std::max(1.0, std::abs(v.get<double>())))
+      if (std::abs(p.get<double>() - v.get<double>()) >
+          1e-12 * std::max(1.0, std::abs(v.get<double>())))
         return false;
     } else if (p != v) {
       return false;

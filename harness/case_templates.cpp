@@ -15,7 +15,8 @@ constexpr int kMaxExtendDepth = 4;
 json read_base(const std::string& path, const std::string& base) {
   const std::filesystem::path file = std::filesystem::path(path).parent_path() / (base + ".json");
   std::ifstream in(file);
-  if (!in) fail(path, "extend", "no case \"" + base + "\" beside it (expected " + file.string() + ")");
+  if (!in)
+    fail(path, "extend", "no case \"" + base + "\" beside it (expected " + file.string() + ")");
   try {
     return json::parse(in);
   } catch (const json::exception& e) {
@@ -25,14 +26,17 @@ json read_base(const std::string& path, const std::string& base) {
 
 json resolve(const json& doc, const std::string& path, int depth) {
   if (!doc.is_object() || !doc.contains("extend")) return doc;
-  if (!doc["extend"].is_string()) fail(path, "extend", "expected the name of a case, got " + doc["extend"].dump());
+  if (!doc["extend"].is_string())
+    fail(path, "extend", "expected the name of a case, got " + doc["extend"].dump());
   if (depth >= kMaxExtendDepth)
     fail(path, "extend", "more than " + std::to_string(kMaxExtendDepth) + " cases deep (a cycle?)");
   const std::string name = doc["extend"].get<std::string>();
-  const std::string base_path = (std::filesystem::path(path).parent_path() / (name + ".json")).string();
+  const std::string base_path =
+      (std::filesystem::path(path).parent_path() / (name + ".json")).string();
   const json base = resolve(read_base(path, name), base_path, depth + 1);
   json out = json::object();
-  for (const char* key : {"protocol", "effects", "parameters", "sweep", "points", "tiers", "assumed"})
+  for (const char* key :
+       {"protocol", "effects", "parameters", "sweep", "points", "tiers", "assumed"})
     if (base.contains(key)) out[key] = base[key];
   for (const auto& [k, v] : doc.items()) {
     if (k == "extend") continue;
@@ -90,7 +94,8 @@ std::vector<json> expand_for_each(const json& check, const json& sweep, const st
     json c = check;
     c.erase("for_each");
     for (const char* key : {"name", "reference"})
-      if (c.contains(key) && c[key].is_string()) c[key] = substitute(c[key].get<std::string>(), values);
+      if (c.contains(key) && c[key].is_string())
+        c[key] = substitute(c[key].get<std::string>(), values);
     for (const auto& [k, v] : values.items()) {
       if (k == "measure")
         c["measure"] = v;

@@ -16,7 +16,8 @@ namespace {
 constexpr const char* kMagic = "cytosol-checkpoint";
 constexpr int kFormat = 1;
 
-void expect_equal(const json& header, const char* key, const json& expected, const std::string& file) {
+void expect_equal(const json& header, const char* key, const json& expected,
+                  const std::string& file) {
   const json got = header.contains(key) ? header[key] : json();
   if (got != expected)
     throw CheckpointError(file + ": checkpoint " + key + " is " + got.dump() + ", expected " +
@@ -34,13 +35,16 @@ std::string fnv1a_hex(std::string_view bytes) {
 }
 
 json checkpoint_header(std::string_view kind, const CheckpointIdentity& id) {
-  return {{"magic", kMagic},       {"format", kFormat},
-          {"kind", kind},          {"case", id.case_name},
-          {"parameters_hash", id.parameters_hash}, {"commit", id.commit}};
+  return {{"magic", kMagic},
+          {"format", kFormat},
+          {"kind", kind},
+          {"case", id.case_name},
+          {"parameters_hash", id.parameters_hash},
+          {"commit", id.commit}};
 }
 
-void check_checkpoint_header(const json& header, std::string_view kind, const CheckpointIdentity& id,
-                             const std::string& file) {
+void check_checkpoint_header(const json& header, std::string_view kind,
+                             const CheckpointIdentity& id, const std::string& file) {
   if (!header.is_object() || header.value("magic", json()) != kMagic)
     throw CheckpointError(file + ": not a cytosol checkpoint (no \"magic\": \"" + kMagic + "\")");
   const json expected = checkpoint_header(kind, id);
@@ -59,14 +63,16 @@ PointCheckpoint::PointCheckpoint(std::string path, CheckpointIdentity id, Checkp
   try {
     header = json::parse(line);
   } catch (const json::exception&) {
-    throw CheckpointError(path_ + ": not a cytosol checkpoint (its first line is not a JSON header)");
+    throw CheckpointError(path_ +
+                          ": not a cytosol checkpoint (its first line is not a JSON header)");
   }
   check_checkpoint_header(header, "point", id_, path_);
   pending_scene_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   const json size = header.value("scene_bytes", json()), hash = header.value("scene_hash", json());
   if (!size.is_number_unsigned() || size.get<std::size_t>() != pending_scene_.size() ||
       hash != fnv1a_hex(pending_scene_))
-    throw CheckpointError(path_ + ": corrupt checkpoint: the scene state does not match its header's " +
+    throw CheckpointError(path_ +
+                          ": corrupt checkpoint: the scene state does not match its header's " +
                           "size and hash (truncated or changed after writing)");
   if (!header.value("stage", json()).is_string() || !header.contains("loop"))
     throw CheckpointError(path_ + ": corrupt checkpoint: the header has no stage or loop state");

@@ -37,8 +37,8 @@ struct CheckpointIdentity {
 };
 
 // Checks magic, format, kind and identity of a header; throws CheckpointError naming `file`.
-void check_checkpoint_header(const json& header, std::string_view kind, const CheckpointIdentity& id,
-                             const std::string& file);
+void check_checkpoint_header(const json& header, std::string_view kind,
+                             const CheckpointIdentity& id, const std::string& file);
 json checkpoint_header(std::string_view kind, const CheckpointIdentity& id);
 
 // When a point saves: every `wall_s` seconds and/or every `steps` steps (0: off).

@@ -8,12 +8,18 @@ namespace cytosol::harness {
 
 std::string to_string(Status s) {
   switch (s) {
-    case Status::pass: return "PASS";
-    case Status::fail: return "FAIL";
-    case Status::error: return "ERROR";
-    case Status::skip: return "SKIP";
-    case Status::xfail: return "XFAIL";
-    case Status::xpass: return "XPASS";
+    case Status::pass:
+      return "PASS";
+    case Status::fail:
+      return "FAIL";
+    case Status::error:
+      return "ERROR";
+    case Status::skip:
+      return "SKIP";
+    case Status::xfail:
+      return "XFAIL";
+    case Status::xpass:
+      return "XPASS";
     case Status::calibrated:
       return "CALIBRATED";
   }
@@ -28,7 +34,9 @@ bool within_sigma(double m, double r, double stderr_m, double n_sigma) {
   return std::isfinite(m) && std::isfinite(stderr_m) && std::abs(m - r) <= n_sigma * stderr_m;
 }
 
-bool within_bounds(double m, double lo, double hi) { return std::isfinite(m) && m >= lo && m <= hi; }
+bool within_bounds(double m, double lo, double hi) {
+  return std::isfinite(m) && m >= lo && m <= hi;
+}
 
 namespace {
 std::string unit_of(const Case& c, const std::string& measure) {
@@ -105,21 +113,23 @@ CheckResult evaluate_order(const Check& k, CheckResult r, const std::vector<cons
     seq << (i ? ", " : "") << k.along << " " << xy[i].first << ": " << xy[i].second;
     if (i == 0) continue;
     if (k.order == "constant")
-      ok = ok && within_tolerance(xy[i].second, xy[0].second, k.rel.value_or(0.0), k.abs.value_or(0.0));
+      ok = ok &&
+           within_tolerance(xy[i].second, xy[0].second, k.rel.value_or(0.0), k.abs.value_or(0.0));
     else
       ok = ok && (k.order == "increasing" ? xy[i].second > xy[i - 1].second
                                           : xy[i].second < xy[i - 1].second);
   }
   r.detail = k.order + " along " + k.along + " (" + seq.str() + ")";
   if (xy.size() < 2) r.detail = "fewer than two points in this tier";
-  r.status = xy.size() < 2 ? Status::skip
+  r.status = xy.size() < 2     ? Status::skip
              : k.xfail.empty() ? (ok ? Status::pass : Status::fail)
                                : (ok ? Status::xpass : Status::xfail);
   return r;
 }
 }  // namespace
 
-std::vector<CheckResult> evaluate_checks(const Case& c, const References& refs, const json& points) {
+std::vector<CheckResult> evaluate_checks(const Case& c, const References& refs,
+                                         const json& points) {
   std::vector<CheckResult> out;
   for (const auto& k : c.checks) {
     CheckResult base;
@@ -167,9 +177,15 @@ Status overall(const std::vector<CheckResult>& checks) {
 }
 
 json to_json(const CheckResult& r) {
-  json j = {{"name", r.name}, {"measure", r.measure}, {"unit", r.unit}, {"status", to_string(r.status)},
-            {"pass", r.status == Status::pass}, {"why", r.why}};
-  auto opt = [&](const char* key, const std::optional<double>& v) { j[key] = v ? json(*v) : json(); };
+  json j = {{"name", r.name},
+            {"measure", r.measure},
+            {"unit", r.unit},
+            {"status", to_string(r.status)},
+            {"pass", r.status == Status::pass},
+            {"why", r.why}};
+  auto opt = [&](const char* key, const std::optional<double>& v) {
+    j[key] = v ? json(*v) : json();
+  };
   opt("measured", r.measured);
   opt("reference", r.reference);
   opt("rel", r.rel);

@@ -1,5 +1,5 @@
 #pragma once
-// The one comparison rule (DESIGN.md "Tolerances and statuses"), written once.
+// The one comparison rule (docs/cases.md, the check keys), written once.
 #include <optional>
 #include <string>
 #include <vector>

@@ -11,8 +11,8 @@ namespace {
 void key_table(std::ostringstream& s, const std::vector<TopKey>& keys) {
   s << "| key | type | required | meaning |\n|---|---|---|---|\n";
   for (const auto& k : keys)
-    s << "| `" << k.key << "` | " << k.type << " | " << (k.required ? "yes" : "no") << " | " << k.doc
-      << " |\n";
+    s << "| `" << k.key << "` | " << k.type << " | " << (k.required ? "yes" : "no") << " | "
+      << k.doc << " |\n";
 }
 }  // namespace
 

@@ -73,8 +73,10 @@ int validate(const std::vector<std::string>& paths) {
     try {
       const Case c = load_case(p, refs);
       std::size_t n = 0;
-      for (const auto& [t, spec] : c.tiers.items()) (void)spec, n += resolve_points(c, t, json::object()).size();
-      std::cout << p << ": valid (" << c.checks.size() << " checks, " << n << " points over all tiers)\n";
+      for (const auto& [t, spec] : c.tiers.items())
+        (void)spec, n += resolve_points(c, t, json::object()).size();
+      std::cout << p << ": valid (" << c.checks.size() << " checks, " << n
+                << " points over all tiers)\n";
     } catch (const CaseError& e) {
       std::cerr << "cytosol: " << e.what() << "\n";
       code = 2;
@@ -148,7 +150,8 @@ int run(const std::vector<std::string>& args) {
       o.checkpoint_every.wall_s = interval_option(a, next());
     } else if (a == "--checkpoint-every-steps") {
       const double n = interval_option(a, next());
-      if (n != std::floor(n) || n > 1e15) throw CaseError(a + ": expected a whole number of steps, got " + args[i]);
+      if (n != std::floor(n) || n > 1e15)
+        throw CaseError(a + ": expected a whole number of steps, got " + args[i]);
       o.checkpoint_every.steps = static_cast<std::int64_t>(n);
     } else if (a == "--snapshot-every-us") {
       o.snapshots.on = true;

@@ -40,8 +40,8 @@ void Progress::update(std::int64_t step, Clock::time_point now) {
   const double rate = static_cast<double>(step - first_step_) / elapsed;
   if (!(rate > 0.0)) return;
   if (total_ > 0)
-    std::fprintf(stderr, "  %s step %lld/%lld, %.0f steps/s, %.0f s left (at most)\n", label_.c_str(),
-                 static_cast<long long>(step), static_cast<long long>(total_), rate,
+    std::fprintf(stderr, "  %s step %lld/%lld, %.0f steps/s, %.0f s left (at most)\n",
+                 label_.c_str(), static_cast<long long>(step), static_cast<long long>(total_), rate,
                  (total_ - step) / rate);
   else
     std::fprintf(stderr, "  %s step %lld, %.0f steps/s\n", label_.c_str(),

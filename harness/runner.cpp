@@ -25,7 +25,8 @@ std::string result_base(const std::string& dir, const std::string& name, const s
 }
 
 // The finished points of an interrupted run, checked against this run's identity and points.
-json finished_points(const std::string& file, const CheckpointIdentity& id, const std::vector<json>& points) {
+json finished_points(const std::string& file, const CheckpointIdentity& id,
+                     const std::vector<json>& points) {
   json j;
   try {
     std::ifstream in(file);
@@ -89,8 +90,9 @@ void check_outcome(const Case& c, const PointOutcome& out) {
 std::vector<json> only_matching(std::vector<json> points, const Case& c, const RunOptions& o) {
   if (o.only.empty()) return points;
   if (o.label.empty())
-    throw CaseError("--only runs some of the tier's points: name the result with --label NAME, so "
-                    "that it does not replace the whole tier's");
+    throw CaseError(
+        "--only runs some of the tier's points: name the result with --label NAME, so "
+        "that it does not replace the whole tier's");
   for (const auto& [k, v] : o.only.items())
     if (!find_key(c.protocol->parameters, k))
       throw CaseError("--only " + k + ": " + unknown_parameter(*c.protocol, k));
@@ -135,7 +137,8 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
       for (const auto& [k, v] : o.overrides.items())
         if (!find_key(c.protocol->parameters, k)) unknown += (unknown.empty() ? "" : ", ") + k;
       if (!unknown.empty()) {
-        std::cout << c.name << ": not run: protocol " << c.protocol->name << " has no " << unknown << "\n";
+        std::cout << c.name << ": not run: protocol " << c.protocol->name << " has no " << unknown
+                  << "\n";
         return 0;
       }
     }
@@ -151,13 +154,14 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
   if (!o.only.empty()) result["only"] = o.only;
   const std::string base = result_base(o.out_dir, c.name, o.tier, o.label);
   const std::string run_checkpoint = base + ".checkpoint.json";
-  const CheckpointIdentity run_id{c.name, fnv1a_hex(json(points).dump()), result["commit"].get<std::string>()};
+  const CheckpointIdentity run_id{c.name, fnv1a_hex(json(points).dump()),
+                                  result["commit"].get<std::string>()};
   json done = json::array();
   try {
     if (o.resume && std::filesystem::exists(run_checkpoint)) {
       done = finished_points(run_checkpoint, run_id, points);
-      std::fprintf(stderr, "cytosol: resuming %s: %zu of %zu points already finished\n", c.name.c_str(),
-                   done.size(), points.size());
+      std::fprintf(stderr, "cytosol: resuming %s: %zu of %zu points already finished\n",
+                   c.name.c_str(), done.size(), points.size());
     }
   } catch (const CheckpointError& e) {
     std::cerr << "cytosol: " << e.what() << "\n";
@@ -171,8 +175,9 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
   for (std::size_t i = done.size(); i < points.size(); ++i) {
     if (termination_requested())
       return stopped_by_sigterm(c.name, "before point " + std::to_string(i));
-    Progress progress(c.name + " [" + std::to_string(i + 1) + "/" + std::to_string(points.size()) + "]",
-                      o.progress);
+    Progress progress(
+        c.name + " [" + std::to_string(i + 1) + "/" + std::to_string(points.size()) + "]",
+        o.progress);
     const auto t0 = std::chrono::steady_clock::now();
     PointOutcome out;
     std::optional<PointCheckpoint> checkpoint;
@@ -180,7 +185,8 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
     progress.set_snapshots(&series);
     try {
       checkpoint.emplace(base + ".point" + std::to_string(i) + ".ckpt",
-                         CheckpointIdentity{c.name, fnv1a_hex(points[i].dump()), result["commit"].get<std::string>()},
+                         CheckpointIdentity{c.name, fnv1a_hex(points[i].dump()),
+                                            result["commit"].get<std::string>()},
                          o.checkpoint_every, o.resume);
       progress.set_checkpoint(&*checkpoint);
       out = c.protocol->run(Params(points[i], c.effects), progress);
@@ -191,10 +197,12 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
     } catch (const Terminated& e) {
       return stopped_by_sigterm(c.name, e.what());
     } catch (const BadInput& e) {
-      std::cerr << "cytosol: " << c.path << ": point " << points[i].dump() << ": " << e.what() << "\n";
+      std::cerr << "cytosol: " << c.path << ": point " << points[i].dump() << ": " << e.what()
+                << "\n";
       return 2;
     } catch (const std::invalid_argument& e) {
-      std::cerr << "cytosol: " << c.path << ": point " << points[i].dump() << ": " << e.what() << "\n";
+      std::cerr << "cytosol: " << c.path << ": point " << points[i].dump() << ": " << e.what()
+                << "\n";
       return 2;
     } catch (const Unstable& e) {
       error = std::string("unstable: ") + e.what();
@@ -207,7 +215,8 @@ int run_case(const std::string& case_path, const std::string& reference_dir, con
       std::cerr << "cytosol: " << c.name << ": " << error << "\n";
       break;
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     done.push_back({{"parameters", points[i]},
                     {"measured", out.measured},
                     {"series", out.series},
@@ -253,8 +262,8 @@ int compare_results(const std::string& results_dir, const std::string& cases_dir
       json jc = json::array();
       for (const auto& k : checks) jc.push_back(to_json(k));
       if (r["status"] != to_string(status))
-        std::printf("%s: status %s -> %s\n", f.path().c_str(), r["status"].get<std::string>().c_str(),
-                    to_string(status).c_str());
+        std::printf("%s: status %s -> %s\n", f.path().c_str(),
+                    r["status"].get<std::string>().c_str(), to_string(status).c_str());
       r["checks"] = jc;
       r["status"] = to_string(status);
       write_atomically(f.path().string(), [&](std::ostream& s) { s << r.dump(1) << "\n"; });

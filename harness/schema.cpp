@@ -63,8 +63,8 @@ void KeySpec::validate(const json& v, const std::string& where) const {
   if (!ok) throw CaseError(where + ": expected " + expected() + ", got " + v.dump());
 }
 
-KeySpec number(std::string key, std::string unit, json def, std::string doc, double min,
-               double max, bool min_exclusive) {
+KeySpec number(std::string key, std::string unit, json def, std::string doc, double min, double max,
+               bool min_exclusive) {
   KeySpec s;
   s.key = std::move(key);
   s.unit = std::move(unit);

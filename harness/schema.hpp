@@ -23,7 +23,7 @@ enum class Kind { number, integer, boolean, string, choice };
 struct KeySpec {
   std::string key;
   Kind kind = Kind::number;
-  std::string unit;  // "" for dimensionless or not a quantity
+  std::string unit;    // "" for dimensionless or not a quantity
   json default_value;  // null: the key is required
   std::string doc;
   double min = -std::numeric_limits<double>::infinity();

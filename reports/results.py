@@ -11,7 +11,7 @@ import pandas as pd
 
 STATUSES = ("PASS", "CALIBRATED", "FAIL", "ERROR", "SKIP", "XFAIL", "XPASS")
 TIER_ORDER = ("quick", "nightly", "full")
-# The catalogue's order (DESIGN.md, "The catalogue"); other cases follow alphabetically.
+# The catalogue's order (the paper's, table by table); other cases follow alphabetically.
 CASE_ORDER = ("empty_channel_viscosity", "stokes_drag_box_sweep", "phi_overlap", "conservative_only_viscosity",
               "parallel_plates", "drag_in_suspension", "rbc_stretching", "rbc_release")
 

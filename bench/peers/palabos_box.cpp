@@ -33,7 +33,8 @@ double mlups(plint n, int steps, Dynamics<double, Descriptor>* dynamics, bool fo
   MultiBlockLattice3D<double, Descriptor> lattice(n, n, n, dynamics);
   lattice.periodicity().toggleAll(true);
   if (forced) {
-    setExternalVector(lattice, lattice.getBoundingBox(), Descriptor<double>::ExternalField::forceBeginsAt,
+    setExternalVector(lattice, lattice.getBoundingBox(),
+                      Descriptor<double>::ExternalField::forceBeginsAt,
                       Array<double, 3>(1e-6, 0.0, 0.0));
   }
   initializeAtEquilibrium(lattice, lattice.getBoundingBox(), 1.0, Array<double, 3>(0.0, 0.0, 0.0));
@@ -60,10 +61,13 @@ int main(int argc, char* argv[]) {
   const double omega = 1.0 / 0.68;
   const double rate =
       model == "bgk"
-          ? mlups<descriptors::D3Q19Descriptor>(n, steps, new BGKdynamics<double, descriptors::D3Q19Descriptor>(omega), false)
+          ? mlups<descriptors::D3Q19Descriptor>(
+                n, steps, new BGKdynamics<double, descriptors::D3Q19Descriptor>(omega), false)
           : mlups<descriptors::ForcedD3Q19Descriptor>(
-                n, steps, new GuoExternalForceBGKdynamics<double, descriptors::ForcedD3Q19Descriptor>(omega), true);
-  pcout << "palabos " << model << " n=" << n << " ranks=" << global::mpi().getSize() << " MLUPS=" << rate
-        << std::endl;
+                n, steps,
+                new GuoExternalForceBGKdynamics<double, descriptors::ForcedD3Q19Descriptor>(omega),
+                true);
+  pcout << "palabos " << model << " n=" << n << " ranks=" << global::mpi().getSize()
+        << " MLUPS=" << rate << std::endl;
   return 0;
 }

@@ -20,7 +20,8 @@ double stokes_viscosity_mPas(double force_nN, double radius_um, double v_um_us) 
 namespace {
 
 // The number of distinct R/L among valid pairs; throws naming the fit and the first bad pair.
-std::size_t distinct_pairs(const char* fit, const std::vector<double>& x, const std::vector<double>& ratio) {
+std::size_t distinct_pairs(const char* fit, const std::vector<double>& x,
+                           const std::vector<double>& ratio) {
   if (x.empty() || x.size() != ratio.size())
     throw std::invalid_argument(std::string(fit) + ": needs one or more (R/L, v/v_inf) pairs");
   std::set<double> distinct;
@@ -38,7 +39,8 @@ std::size_t distinct_pairs(const char* fit, const std::vector<double>& x, const 
 
 }  // namespace
 
-FirstReflection fit_first_reflection(const std::vector<double>& x, const std::vector<double>& ratio) {
+FirstReflection fit_first_reflection(const std::vector<double>& x,
+                                     const std::vector<double>& ratio) {
   if (distinct_pairs("fit_first_reflection", x, ratio) < 2)
     throw std::invalid_argument("fit_first_reflection: needs two or more distinct R/L");
   // Least squares of the straight line v / v_inf = s - (s a) x.
@@ -75,7 +77,9 @@ BoundaryCorrection fit_boundary_correction(const std::vector<double>& x,
   return c;
 }
 
-double velocity_ratio(const BoundaryCorrection& c, double x) { return 1.0 - c.a * x + c.b * x * x * x; }
+double velocity_ratio(const BoundaryCorrection& c, double x) {
+  return 1.0 - c.a * x + c.b * x * x * x;
+}
 
 double corrected_velocity(const BoundaryCorrection& c, double v, double x) {
   const double r = velocity_ratio(c, x);

@@ -25,7 +25,9 @@ inline double couette_viscosity(double sigma, double h, double u_mid, double lay
   return sigma * (h - 0.25 * layer_thickness) / (2.0 * u_mid);
 }
 // From the slope of the linear part of the profile, where the shear stress is sigma / 2.
-inline double couette_viscosity_from_slope(double sigma, double slope) { return sigma / (2.0 * slope); }
+inline double couette_viscosity_from_slope(double sigma, double slope) {
+  return sigma / (2.0 * slope);
+}
 
 // Mean x-velocity of each node layer normal to z (lattice units), index k.
 std::vector<double> layer_mean_ux(const Fluid& fluid);

@@ -25,11 +25,14 @@ double fit_rate(const std::vector<double>& t, const std::vector<double>& r, doub
 }
 }  // namespace
 
-RelaxationTimes fit_relaxation(const std::vector<double>& t, const std::vector<double>& r, double window) {
+RelaxationTimes fit_relaxation(const std::vector<double>& t, const std::vector<double>& r,
+                               double window) {
   std::vector<double> tw, rw, lnr;
   for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] <= window && r[i] > 0) tw.push_back(t[i]), rw.push_back(r[i]), lnr.push_back(std::log(r[i]));
-  if (tw.size() < 3) throw std::invalid_argument("fit_relaxation: fewer than three samples in the window");
+    if (t[i] <= window && r[i] > 0)
+      tw.push_back(t[i]), rw.push_back(r[i]), lnr.push_back(std::log(r[i]));
+  if (tw.size() < 3)
+    throw std::invalid_argument("fit_relaxation: fewer than three samples in the window");
   RelaxationTimes out;
   const LineFit free = fit_line(tw, lnr);
   out.t_c_free = -1.0 / free.slope;

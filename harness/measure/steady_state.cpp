@@ -74,7 +74,9 @@ SteadyState run_to_steady(Scene& scene, const std::function<double()>& probe,
     }
     if (!checkpoint.stage.empty())
       cp.boundary(scene, checkpoint.stage,
-                  {{"steps", s.steps}, {"values", values}, {"change_rel", s.change_rel},
+                  {{"steps", s.steps},
+                   {"values", values},
+                   {"change_rel", s.change_rel},
                    {"halfway_rel", s.halfway_rel},
                    {"caller", checkpoint.save ? checkpoint.save() : json()}});
   }

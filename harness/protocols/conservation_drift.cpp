@@ -23,8 +23,7 @@ struct Totals {
   Vec3 momentum_pg_um_us;
 };
 
-Totals totals(const Fluid& fluid, const LatticeUnits& u, const PointSet& nodes,
-              const Mesh& mesh) {
+Totals totals(const Fluid& fluid, const LatticeUnits& u, const PointSet& nodes, const Mesh& mesh) {
   const double m_node = nodes.mass_pg;
   Totals t{fluid.total_mass() * u.mass_pg(), 0, 0, Vec3::Zero()};
   for (int k = 0; k < 3; ++k)
@@ -56,8 +55,11 @@ PointOutcome run(const Params& p, Progress& progress) {
 
   const Totals t0 = totals(fluid, fs.units, nodes, mesh);
   const double p0 = t0.momentum_pg_um_us.norm();
-  json series = {{"step", json::array()}, {"mass_rel", json::array()}, {"momentum_rel", json::array()},
-                 {"area_rel", json::array()}, {"volume_rel", json::array()}};
+  json series = {{"step", json::array()},
+                 {"mass_rel", json::array()},
+                 {"momentum_rel", json::array()},
+                 {"area_rel", json::array()},
+                 {"volume_rel", json::array()}};
   // Relative to the start for mass and momentum, to the mesh at rest for area and volume.
   auto sample = [&] {
     const Totals t = totals(fluid, fs.units, nodes, mesh);
@@ -91,9 +93,10 @@ PointOutcome run(const Params& p, Progress& progress) {
 ProtocolSpec conservation_drift_protocol() {
   ProtocolSpec s;
   s.name = "conservation_drift";
-  s.doc = "Long-run drift (issue 8): a membrane sphere launched through a periodic fluid at rest; "
-          "largest drift of total mass and momentum (fluid and nodes) from the start, and of the "
-          "cell's area and volume from the mesh at rest.";
+  s.doc =
+      "Long-run drift (issue 8): a membrane sphere launched through a periodic fluid at rest; "
+      "largest drift of total mass and momentum (fluid and nodes) from the start, and of the "
+      "cell's area and volume from the mesh at rest.";
   s.parameters =
       concat({fluid_parameters(),
               sphere_parameters(),

@@ -182,10 +182,11 @@ PointOutcome run(const Params& p, Progress& progress) {
 ProtocolSpec drag_in_suspension_protocol() {
   ProtocolSpec s;
   s.name = "drag_in_suspension";
-  s.doc = "Falling-sphere viscometer in a DP suspension (Section 5.2.2, Table 4): the dragged "
-          "sphere in a walled cube of DPs kept outside it by the outer F*_soft (Table A4); "
-          "viscosity from Stokes' law with the velocity corrected by the same box without DPs; "
-          "shear rate from the velocity gradient at the poles.";
+  s.doc =
+      "Falling-sphere viscometer in a DP suspension (Section 5.2.2, Table 4): the dragged "
+      "sphere in a walled cube of DPs kept outside it by the outer F*_soft (Table A4); "
+      "viscosity from Stokes' law with the velocity corrected by the same box without DPs; "
+      "shear rate from the velocity gradient at the poles.";
   s.parameters = concat(
       {drag_in_empty_box_parameters(),
        suspension_parameters(),

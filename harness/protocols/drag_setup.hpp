@@ -51,7 +51,7 @@ struct SphereInSuspension {
   particles::RelaxResult relaxed;
   confinement::ConfinementEffect* confinement = nullptr;
   double dp_gamma_pg_us = 0.0;
-  double phi = 0.0;  // DP volume over the box volume outside the sphere
+  double phi = 0.0;        // DP volume over the box volume outside the sphere
   double n_per_um3 = 0.0;  // DPs per volume outside the sphere
 };
 SphereInSuspension add_suspension_around_sphere(Scene& scene, DraggedSphere& sphere,
@@ -69,7 +69,7 @@ double coupling_force_share(const Cell& sphere, double slip_um_us, double force_
 // velocity is terminal (terminal_velocity_parameters).
 struct EmptyBoxDrag {
   double v_term_um_us = 0.0;
-  double v_inf_um_us = 0.0;  // Stokes, F / (6 pi eta R)
+  double v_inf_um_us = 0.0;   // Stokes, F / (6 pi eta R)
   double u_term_um_us = 0.0;  // the fluid's at the nodes (fluid_at_points.hpp) at the end
   SteadyState steady;
   Cell sphere;

@@ -49,8 +49,12 @@ json fits(const std::vector<double>& x, const std::vector<double>& ratio) {
   const BoundaryCorrection c = fit_boundary_correction(x, ratio);
   const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
   json out = {{"boundary_correction",
-               {{"form", "v / v_inf = 1 - a R/L + b (R/L)^3"}, {"a", c.a}, {"b", c.b}, {"points", c.points},
-                {"R_over_L_min", *lo}, {"R_over_L_max", *hi}}}};
+               {{"form", "v / v_inf = 1 - a R/L + b (R/L)^3"},
+                {"a", c.a},
+                {"b", c.b},
+                {"points", c.points},
+                {"R_over_L_min", *lo},
+                {"R_over_L_max", *hi}}}};
   if (*lo < *hi) {
     const FirstReflection f = fit_first_reflection(x, ratio);
     out["first_reflection"] = {{"form", "v / v_inf = s (1 - a R/L), s = R / R_h"},
@@ -104,7 +108,10 @@ json summarize(const json& points) {
   for (const auto& [R, s] : reference.second) {
     if (R <= 0.0 || std::set<double>(s.x.begin(), s.x.end()).size() < 2) continue;
     const FirstReflection f = fit_first_reflection(s.x, s.ratio);
-    by_radius.push_back({{"sphere_radius_um", R}, {"s", f.s}, {"a", f.a}, {"R_h_um", R / f.s},
+    by_radius.push_back({{"sphere_radius_um", R},
+                         {"s", f.s},
+                         {"a", f.a},
+                         {"R_h_um", R / f.s},
                          {"points", f.points}});
   }
   if (by_radius.size() > 1) out["by_radius"] = by_radius;
@@ -134,8 +141,9 @@ json summarize(const json& points) {
 ProtocolSpec drag_sphere_protocol() {
   ProtocolSpec s;
   s.name = "drag_sphere";
-  s.doc = "Falling-sphere viscometer (Section 5.2.2, Table 2, Figure 4): a membrane sphere dragged "
-          "by a force through fluid at rest in a closed cube; terminal velocity against Stokes.";
+  s.doc =
+      "Falling-sphere viscometer (Section 5.2.2, Table 2, Figure 4): a membrane sphere dragged "
+      "by a force through fluid at rest in a closed cube; terminal velocity against Stokes.";
   s.parameters = concat(
       {drag_in_empty_box_parameters(),
        {text("group", "",

@@ -20,10 +20,13 @@ PointOutcome run(const Params& p, Progress& progress) {
   const double H = p.num("channel_height_um"), W = p.num("width_um");
   FluidSetup fs = fluid_setup(p, Vec3(W, W, H), {false, false, true});
   const int nz = fs.params.n[2];
-  if (nz % 2 == 0) throw BadInput("channel_height_um must be an odd number of grid cells, so one node layer sits on the mid-plane");
+  if (nz % 2 == 0)
+    throw BadInput(
+        "channel_height_um must be an odd number of grid cells, so one node layer sits on the "
+        "mid-plane");
   const LatticeUnits& u = fs.units;
   const double sigma = p.num("layer_stress_Pa") / kPa_per_sim_stress;  // nN/um^2
-  const double f_density = sigma / u.agrid_um;                       // over one layer, nN/um^3
+  const double f_density = sigma / u.agrid_um;                         // over one layer, nN/um^3
   const int mid = nz / 2;
 
   Scene scene;
@@ -65,7 +68,8 @@ PointOutcome run(const Params& p, Progress& progress) {
     out.measured["viscosity_fit_mPas"] = couette_viscosity_from_slope(sigma, fit.slope);
     out.measured["shear_rate_fit_s"] = fit.slope * 1e6;
   }
-  out.measured["viscosity_error_rel"] = std::abs(couette_viscosity(sigma, h, u_mid_um_us, u.agrid_um) - eta0) / eta0;
+  out.measured["viscosity_error_rel"] =
+      std::abs(couette_viscosity(sigma, h, u_mid_um_us, u.agrid_um) - eta0) / eta0;
   out.measured["profile_error_rel"] = worst / std::abs(sigma / (2 * eta0) * h);
   out.measured["tau"] = fs.params.tau;
   out.measured["converged"] = ss.converged ? 1.0 : 0.0;
@@ -80,8 +84,9 @@ PointOutcome run(const Params& p, Progress& progress) {
 ProtocolSpec mirrored_couette_protocol() {
   ProtocolSpec s;
   s.name = "mirrored_couette";
-  s.doc = "Mirrored Couette viscometer (Section 5.2.1, Figure 2): walls at z = 0 and z = H, a force "
-          "in x on the mid-plane layer; viscosity from the force per area and the shear rate u/h.";
+  s.doc =
+      "Mirrored Couette viscometer (Section 5.2.1, Figure 2): walls at z = 0 and z = H, a force "
+      "in x on the mid-plane layer; viscosity from the force per area and the shear rate u/h.";
   s.parameters = concat(
       {fluid_parameters(),
        {

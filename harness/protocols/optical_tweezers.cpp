@@ -188,9 +188,10 @@ PointOutcome run(const Params& p, Progress& progress) {
 ProtocolSpec optical_tweezers_protocol() {
   ProtocolSpec s;
   s.name = "optical_tweezers";
-  s.doc = "Optical tweezers on the RBC (Section 6): equal and opposite forces on the nodes nearest "
-          "each end of x until the diameters are steady (Table A6), then optionally the release "
-          "and the decay of Eq. (7), read as t_c (Figure 6).";
+  s.doc =
+      "Optical tweezers on the RBC (Section 6): equal and opposite forces on the nodes nearest "
+      "each end of x until the diameters are steady (Table A6), then optionally the release "
+      "and the decay of Eq. (7), read as t_c (Figure 6).";
   s.parameters =
       concat({fluid_parameters(), rbc_parameters(), membrane_parameters(paper_rbc_params(), "RBC"),
               cytosol_parameters(), tweezers_parameters(), stretch_release_parameters()});

@@ -56,11 +56,13 @@ Channel add_channel(Scene& scene, const Params& p) {
   std::vector<std::size_t> forced;
   for (std::size_t i = 0; i < dps.size(); ++i) {
     const double z = dps.x[i].z();
-    if (z < wall_layer || z > H - wall_layer) dps.fixed[i] = 1;
+    if (z < wall_layer || z > H - wall_layer)
+      dps.fixed[i] = 1;
     else if (std::abs(z - 0.5 * H) < c.half_forced_um)
       forced.push_back(i);
   }
-  if (forced.empty()) throw BadInput("no DP lies in the forced middle layer; widen forced_layer_rh");
+  if (forced.empty())
+    throw BadInput("no DP lies in the forced middle layer; widen forced_layer_rh");
   for (auto f : dps.fixed) c.n_fixed += f;
   c.n_forced = forced.size();
   scene.world.points.push_back(std::move(dps));
@@ -170,9 +172,10 @@ PointOutcome run(const Params& p, Progress& progress) {
 ProtocolSpec parallel_plates_protocol() {
   ProtocolSpec s;
   s.name = "parallel_plates";
-  s.doc = "Mirrored Couette filled with a DP suspension (Section 5.2.1, Figure 2b): force in x on "
-          "the DPs of the middle layer, DPs fixed at the walls; viscosity from the force per area "
-          "and the time-averaged shear rate of the bulk (also u_mid / h).";
+  s.doc =
+      "Mirrored Couette filled with a DP suspension (Section 5.2.1, Figure 2b): force in x on "
+      "the DPs of the middle layer, DPs fixed at the walls; viscosity from the force per area "
+      "and the time-averaged shear rate of the bulk (also u_mid / h).";
   s.parameters = concat(
       {fluid_parameters(),
        dp_parameters({.phi = 0.5, .r_h_um = 0.5, .gamma_dpd = 3.0}),

@@ -10,4 +10,4 @@ ProtocolSpec drag_sphere_protocol();
 ProtocolSpec drag_in_suspension_protocol();
 ProtocolSpec optical_tweezers_protocol();
 ProtocolSpec conservation_drift_protocol();
-}
+}  // namespace cytosol::harness

@@ -1,10 +1,10 @@
 #pragma once
 // DPD dissipation between DPs and membrane nodes: particles/dpd.hpp's pair force between a DP
-// and each node within its cutoff (c*, or the DP pairs' 2 r_h: ConfinementParams::c_dpd_um). The paper's DP-membrane force
-// (Table A4) is F*_soft alone, central: a DP slides along a membrane with nothing but the fluid
-// between them to drag it, so a DP suspension meets a dragged sphere with a slip boundary for
-// its DPD stress. This is the membrane's tangential grip on the DPs it touches, beyond the
-// paper (off unless asked for: ConfinementParams::gamma_dpd).
+// and each node within its cutoff (c*, or the DP pairs' 2 r_h: ConfinementParams::c_dpd_um). The
+// paper's DP-membrane force (Table A4) is F*_soft alone, central: a DP slides along a membrane with
+// nothing but the fluid between them to drag it, so a DP suspension meets a dragged sphere with a
+// slip boundary for its DPD stress. This is the membrane's tangential grip on the DPs it touches,
+// beyond the paper (off unless asked for: ConfinementParams::gamma_dpd).
 #include <span>
 
 #include "solver/confinement/node_grid.hpp"

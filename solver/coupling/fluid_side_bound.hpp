@@ -7,8 +7,8 @@
 // friction matrix gives the node's relaxation rate sum_i w_i gamma_i / (rho a^3).
 #include <span>
 
-#include "solver/core/points.hpp"
 #include "solver/core/domain.hpp"
+#include "solver/core/points.hpp"
 #include "solver/fluid/box.hpp"
 #include "solver/units/units.hpp"
 

@@ -22,7 +22,8 @@ void FrictionCoupling::add_forces(World& w) {
     const std::int64_t n = static_cast<std::int64_t>(p.size());
     x_lb_.resize(n);
 #pragma omp parallel for schedule(static) if (n >= threaded_points)
-    for (std::int64_t i = 0; i < n; ++i) x_lb_[i] = units_.position_to_lattice(w.domain.fold(p.x[i]));
+    for (std::int64_t i = 0; i < n; ++i)
+      x_lb_[i] = units_.position_to_lattice(w.domain.fold(p.x[i]));
     fluid_.locate(x_lb_, stencils_[s]);
     implicit |= coupled_[s].implicit;
   }

@@ -20,7 +20,8 @@ class FluidEffect final : public Effect {
   std::string health(const World&) const override { return fluid_->health(); }
   std::string likely_cause(const World&) const override {
     const double tau = fluid_->params().tau;
-    return tau < 0.55 ? "tau = " + std::to_string(tau) + " is close to 1/2, where the lattice viscosity vanishes"
+    return tau < 0.55 ? "tau = " + std::to_string(tau) +
+                            " is close to 1/2, where the lattice viscosity vanishes"
                       : "a flow faster than the lattice carries (lower dt_us or the driving)";
   }
   // The velocities the build knows: the walls'.

@@ -4,7 +4,9 @@
 
 namespace cytosol {
 
-void Fluid::locate(std::span<const Vec3> x, PointStencils& out) const { locate_points(Box(params()), x, out); }
+void Fluid::locate(std::span<const Vec3> x, PointStencils& out) const {
+  locate_points(Box(params()), x, out);
+}
 
 void Fluid::interpolate_velocity(std::span<const Vec3> x, std::span<Vec3> u) const {
   PointStencils at;

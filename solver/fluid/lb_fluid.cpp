@@ -109,7 +109,7 @@ void LbFluid<T>::interpolate_velocity(const PointStencils& at, std::span<Vec3> u
   const double* field[3] = {nullptr, nullptr, nullptr};
   if (many_points)
     for (int a = 0; a < 3; ++a) field[a] = streamed_velocity_field(a);
-  // In slab order, which walks the lattice in memory order.
+      // In slab order, which walks the lattice in memory order.
 #pragma omp parallel for schedule(static) if (many_points && threaded())
   for (std::size_t k = 0; k < at.size(); ++k) {
     Vec3 sum = Vec3::Zero();

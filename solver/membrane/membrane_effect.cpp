@@ -60,7 +60,8 @@ std::string MembraneEffect::where(const World& world, int cell, int edge) const 
   centre /= static_cast<double>(x.size());
   const Vec3 mid = 0.5 * (x[e.b] + x[e.c]) - centre;
   std::ostringstream at;
-  at << ", midpoint (" << mid.x() << ", " << mid.y() << ", " << mid.z() << ") um from the cell's centre";
+  at << ", midpoint (" << mid.x() << ", " << mid.y() << ", " << mid.z()
+     << ") um from the cell's centre";
   return at.str();
 }
 
@@ -72,7 +73,8 @@ std::string MembraneEffect::health(const World& world) const {
       why << "non-finite position of node " << d.first_non_finite_node << " in cell " << c;
     else if (d.max_edge_ratio > strain_limit)
       why << "edge stretch ratio lambda = " << d.max_edge_ratio << " above " << strain_limit
-          << " (edge " << d.max_ratio_edge << where(world, c, d.max_ratio_edge) << ") in cell " << c;
+          << " (edge " << d.max_ratio_edge << where(world, c, d.max_ratio_edge) << ") in cell "
+          << c;
     else if (d.min_edge_ratio < 1.0 / strain_limit)
       why << "edge stretch ratio lambda = " << d.min_edge_ratio << " below 1/" << strain_limit
           << " (edge " << d.min_ratio_edge << ") in cell " << c;

@@ -54,8 +54,8 @@ double MembraneModel::energy(std::span<const Vec3> x) const {
   const double volume = p.k_v != 0.0 ? area_and_volume(x, ref_.triangles).volume_um3 : ref_.V0_um3;
   const double local_area =
       p.local_area == LocalAreaForm::gradient ? local_area_energy(ref_, p.k_al, x) : 0.0;
-  return stretching_energy(ref_, p.k_s, p.k_slin, x) + bending_energy(ref_, p.k_b, x) +
-         local_area + volume_energy(ref_, p.k_v, volume);
+  return stretching_energy(ref_, p.k_s, p.k_slin, x) + bending_energy(ref_, p.k_b, x) + local_area +
+         volume_energy(ref_, p.k_v, volume);
 }
 
 }  // namespace cytosol

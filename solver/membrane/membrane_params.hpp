@@ -1,5 +1,5 @@
 #pragma once
-// Coefficients of the OIF membrane (model-reference.md), simulation units
+// Coefficients of the OIF membrane (ESPResSo 4.2's object-in-fluid model), simulation units
 // (um, us, 1e-15 kg: force nN, energy nN um = 1e-15 J). A term whose coefficient is 0 is skipped.
 namespace cytosol {
 

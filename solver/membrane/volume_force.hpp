@@ -1,7 +1,7 @@
 #pragma once
 // OIF volume term: each vertex of triangle T gets
 //   (1/3) k_v (V - V0) / V0 A_T n_in,   n_in the unit normal into the cell.
-// model-reference.md counts it among the non-gradient terms, but on a closed
+// ESPResSo's object-in-fluid code counts it among the non-gradient terms, but on a closed
 // surface (1/3) sum_{T at i} A_T n_T is exactly dV/dx_i, so the force is
 // -grad of E_v = k_v (V - V0)^2 / (2 V0) (tested by finite differences).
 // Summed over a closed surface, sum A_T n_T = 0 and sum h_T x A_T n_T = 0:

@@ -21,7 +21,8 @@ double seconds_since(Clock::time_point t0) {
 Scene::TimeStepBound Scene::dt_bound() const {
   TimeStepBound b{std::numeric_limits<double>::infinity(), {}};
   for (const auto& e : effects_)
-    if (const double bound = e->dt_bound_us(world); bound < b.dt_us) b = {bound, std::string(e->name())};
+    if (const double bound = e->dt_bound_us(world); bound < b.dt_us)
+      b = {bound, std::string(e->name())};
   return b;
 }
 
@@ -128,7 +129,8 @@ void Scene::check_health() const {
     const std::string why = e->health(world);
     if (why.empty()) continue;
     const std::string prefix = std::string(e->name()) + ":";
-    const std::string named = why.rfind(prefix, 0) == 0 ? why : prefix + " " + why;  // effects may name themselves
+    const std::string named =
+        why.rfind(prefix, 0) == 0 ? why : prefix + " " + why;  // effects may name themselves
     if (!first) {
       // What the other effects saw at the same step tells a cause from its consequences.
       msg << "; also " << named;
@@ -136,7 +138,8 @@ void Scene::check_health() const {
     }
     first = false;
     msg << named << " at step " << world.step;
-    if (const std::string cause = e->likely_cause(world); !cause.empty()) msg << "; likely cause: " << cause;
+    if (const std::string cause = e->likely_cause(world); !cause.empty())
+      msg << "; likely cause: " << cause;
     msg << time_step_hint(*e);
     try {
       // Another effect's bound may have tightened past dt since the build (DPs crowding).

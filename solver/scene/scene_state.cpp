@@ -30,7 +30,8 @@ void expect_line(std::istream& in, const std::string& expected, const char* what
 
 template <class T>
 void write_raw(std::ostream& out, const std::vector<T>& v) {
-  out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(sizeof(T) * v.size()));
+  out.write(reinterpret_cast<const char*>(v.data()),
+            static_cast<std::streamsize>(sizeof(T) * v.size()));
 }
 template <class T>
 void read_raw(std::istream& in, std::vector<T>& v) {
@@ -81,7 +82,8 @@ void Scene::load_state(std::istream& in) {
     expect_line(in, "effect " + std::string(e->name()), "effect");
     e->load_state(in);
     in.ignore(1);
-    if (!in) throw std::runtime_error("scene checkpoint: truncated in effect " + std::string(e->name()));
+    if (!in)
+      throw std::runtime_error("scene checkpoint: truncated in effect " + std::string(e->name()));
   }
 }
 

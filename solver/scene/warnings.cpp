@@ -15,6 +15,8 @@ std::string mach_warning(double u_lattice, std::string_view what) {
   return m.str();
 }
 
-void warn(const std::string& message) { std::fprintf(stderr, "cytosol: warning: %s\n", message.c_str()); }
+void warn(const std::string& message) {
+  std::fprintf(stderr, "cytosol: warning: %s\n", message.c_str());
+}
 
 }  // namespace cytosol

@@ -22,7 +22,8 @@ struct Pair {
   std::vector<Vec3> f_dp{Vec3::Zero()}, f_node{Vec3::Zero()};
   explicit Pair(const Vec3& offset) : dp_x{node_x[0] + offset} {}
   void apply(double gamma, double c_star) {
-    const particles::DpdDissipative dpd({.gamma_par = gamma, .gamma_perp = gamma, .cutoff_um = c_star});
+    const particles::DpdDissipative dpd(
+        {.gamma_par = gamma, .gamma_perp = gamma, .cutoff_um = c_star});
     NodeGrid grid;
     grid.build(node_x, c_star);
     add_node_dissipation(dpd, grid, node_x, node_v, kOpen, dp_x, dp_v, f_dp, f_node);

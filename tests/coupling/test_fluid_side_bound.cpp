@@ -26,7 +26,8 @@ TEST(FluidSideBound, PointsAtANodeCentreLoadThatNodeWithTheirWholeFriction) {
   p.x.assign(15, Vec3(2.5, 3.5, 4.5));  // lattice node centres sit at integer + 1/2
   const FrictionSet sets[] = {{&p, 2.0}};
   EXPECT_NEAR(max_node_friction_pg_us(periodic_box(8), periodic_domain(8), u, sets), 30.0, 1e-12);
-  EXPECT_NEAR(fluid_side_dt_bound_us(periodic_box(8), periodic_domain(8), u, sets), 1.0 / 30.0, 1e-12);
+  EXPECT_NEAR(fluid_side_dt_bound_us(periodic_box(8), periodic_domain(8), u, sets), 1.0 / 30.0,
+              1e-12);
 }
 
 TEST(FluidSideBound, SumsOverSetsAndFallsWithTheNumberDensity) {

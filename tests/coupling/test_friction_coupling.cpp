@@ -55,7 +55,8 @@ TEST(FrictionCoupling, ConservesTotalMomentumInAPeriodicBox) {
   const Vec3 P0 = box.momentum();
   box.scene.run(200);
   const Vec3 P1 = box.momentum();
-  EXPECT_LT((P1 - P0).norm(), 1e-10 * (1.0 + P0.norm())) << P0.transpose() << " -> " << P1.transpose();
+  EXPECT_LT((P1 - P0).norm(), 1e-10 * (1.0 + P0.norm()))
+      << P0.transpose() << " -> " << P1.transpose();
 }
 
 TEST(FrictionCoupling, PointsAtRestInAFluidAtRestStayAtRest) {

@@ -20,7 +20,8 @@ TEST(ImplicitFriction, ClosesAPairsGapByItsExactDecayInOneStep) {
   const double dt = 0.05, m = 2.0, m_node = 1.0;
   for (double gamma : {0.1, 4.52, 11.3, 1e3}) {
     const double lambda = dt * gamma * (1.0 / m + 1.0 / m_node);
-    const double closed = dt * implicit_gamma(gamma, dt, m, gamma, m_node) * (1.0 / m + 1.0 / m_node);
+    const double closed =
+        dt * implicit_gamma(gamma, dt, m, gamma, m_node) * (1.0 / m + 1.0 / m_node);
     EXPECT_NEAR(closed, 1.0 - std::exp(-lambda), 1e-12) << gamma;
     EXPECT_LE(closed, 1.0);  // equal only where exp(-lambda) rounds away
   }
@@ -33,7 +34,8 @@ TEST(ImplicitFriction, ANodeNeverOvershootsHoweverManyPointsLoadIt) {
   for (int n : {1, 15, 1000})
     for (double gamma : {0.5, 4.52, 100.0}) {
       const double load = n * gamma;
-      EXPECT_LT(dt / m_node * n * implicit_gamma(gamma, dt, m, load, m_node), 1.0) << n << " " << gamma;
+      EXPECT_LT(dt / m_node * n * implicit_gamma(gamma, dt, m, load, m_node), 1.0)
+          << n << " " << gamma;
     }
 }
 
@@ -62,7 +64,8 @@ TEST(NodeLoad, SumsTheSameOnThreadsAsOnOne) {
   const Box box(fp);
   std::vector<Vec3> x;
   for (int i = 0; i < 6000; ++i)  // a deterministic scatter over the box
-    x.emplace_back(std::fmod(i * 0.618034, 8.0), std::fmod(i * 0.414214, 8.0), std::fmod(i * 0.732051, 8.0));
+    x.emplace_back(std::fmod(i * 0.618034, 8.0), std::fmod(i * 0.414214, 8.0),
+                   std::fmod(i * 0.732051, 8.0));
   PointStencils at;
   locate_points(box, x, at);
   NodeLoad one, many;

@@ -44,7 +44,8 @@ TEST(PointStencils, SlabsOfOneColourWriteDisjointLayers) {
         for (int b = a + 1; b < at.slabs(); ++b) {
           if (at.colour(a) != at.colour(b)) continue;
           for (int layer : layers[a])
-            EXPECT_EQ(layers[b].count(layer), 0u) << "nz " << nz << " walls " << walls << " slabs " << a << ", " << b;
+            EXPECT_EQ(layers[b].count(layer), 0u)
+                << "nz " << nz << " walls " << walls << " slabs " << a << ", " << b;
         }
     }
   }
@@ -104,7 +105,8 @@ TEST(PointStencils, ThreadedSpreadIsDeterministicAndConservative) {
   for (int k = 0; k < p.n[2]; ++k)
     for (int j = 0; j < p.n[1]; ++j)
       for (int i = 0; i < p.n[0]; ++i)
-        ASSERT_EQ(runs[0]->velocity(i, j, k), runs[1]->velocity(i, j, k)) << i << " " << j << " " << k;
+        ASSERT_EQ(runs[0]->velocity(i, j, k), runs[1]->velocity(i, j, k))
+            << i << " " << j << " " << k;
 }
 
 }  // namespace

@@ -73,7 +73,8 @@ TEST(BoundaryCorrection, TheDragSweepSummaryFitsEveryPointOfTheResult) {
   cytosol::harness::json points = cytosol::harness::json::array();
   for (double x : {0.0075, 0.015, 0.02, 0.06}) {
     const double r = 1.0 - a * x + b * x * x * x;
-    points.push_back({{"parameters", {{"box_um", 3.0 / x}}}, {"measured", {{"R_over_L", x}, {"velocity_ratio", r}}}});
+    points.push_back({{"parameters", {{"box_um", 3.0 / x}}},
+                      {"measured", {{"R_over_L", x}, {"velocity_ratio", r}}}});
   }
   const auto* drag = find_protocol("drag_sphere");
   ASSERT_NE(drag, nullptr);
@@ -96,7 +97,8 @@ TEST(BoundaryCorrection, TheDragSweepSummaryFitsTheFinestResolutionAndEachRadius
     points.push_back({{"parameters", {{"grid_um", grid}, {"dt_us", 0.05}, {"sphere_radius_um", R}}},
                       {"measured", {{"R_over_L", x}, {"velocity_ratio", s * (1.0 - a * x)}}}});
   };
-  for (double x : {0.03, 0.06}) add(1.0, 3.0, 1.05, x), add(1.0, 2.0, 1.0, 0.5 * x), add(2.0, 3.0, 0.95, x);
+  for (double x : {0.03, 0.06})
+    add(1.0, 3.0, 1.05, x), add(1.0, 2.0, 1.0, 0.5 * x), add(2.0, 3.0, 0.95, x);
   const auto summary = find_protocol("drag_sphere")->summarize(points);
   EXPECT_EQ(summary.at("boundary_correction").at("points").get<int>(), 4);
   EXPECT_DOUBLE_EQ(summary.at("resolution").at("grid_um").get<double>(), 1.0);

@@ -35,7 +35,8 @@ void expect_refused(const json& doc, std::initializer_list<const char*> fragment
   } catch (const CaseError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("cases/demo.json"), std::string::npos) << msg;
-    for (const char* f : fragments) EXPECT_NE(msg.find(f), std::string::npos) << msg << " lacks " << f;
+    for (const char* f : fragments)
+      EXPECT_NE(msg.find(f), std::string::npos) << msg << " lacks " << f;
   }
 }
 }  // namespace

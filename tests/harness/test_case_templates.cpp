@@ -62,7 +62,8 @@ TEST(CaseTemplates, ForEachWritesOneCheckPerRowWithItsReferenceAndPoint) {
   d["checks"] = json::parse(R"([{"name": "{measure} at dt {dt_us}", "for_each": {"dt_us": "sweep",
       "measure": ["viscosity_mPas", "shear_rate_s"]}, "at": {"collision": "trt"},
       "reference": "text.empty_channel.{measure}", "rel": 0.01, "why": "w"}])");
-  // text.empty_channel has a viscosity and no shear rate: the expansion is validated entry by entry.
+  // text.empty_channel has a viscosity and no shear rate: the expansion is validated entry by
+  // entry.
   const std::string msg = message_of(d, "cases/demo.json");
   EXPECT_NE(msg.find("checks[0] shear_rate_s at"), std::string::npos) << msg;
   EXPECT_NE(msg.find("no entry 'text.empty_channel.shear_rate_s'"), std::string::npos) << msg;
@@ -82,7 +83,8 @@ TEST(CaseTemplates, ForEachRefusesAKeyAlsoInAtAndASweepTheCaseLacks) {
   json d = base_case("demo");
   d["checks"][0]["for_each"] = {{"dt_us", {0.05}}};
   d["checks"][0]["at"] = {{"dt_us", 0.05}};
-  EXPECT_NE(message_of(d, "cases/demo.json").find("checks[0].for_each.dt_us: also given in at"), std::string::npos);
+  EXPECT_NE(message_of(d, "cases/demo.json").find("checks[0].for_each.dt_us: also given in at"),
+            std::string::npos);
   d["checks"][0].erase("at");
   d["checks"][0]["for_each"] = {{"channel_height_um", "sweep"}};
   EXPECT_NE(message_of(d, "cases/demo.json").find("the case has no sweep over channel_height_um"),
@@ -108,11 +110,15 @@ TEST_F(TempCases, AnExtendedCaseRunsTheBaseSceneWithOnlyWhatItNames) {
   EXPECT_EQ(v.title, "t2");
 
   variant["sweep"] = json::object();  // a key the variant gives replaces the base's whole
-  EXPECT_EQ(resolve_points(parse_case(variant, write("variant", variant), refs()), "full", json::object()).size(), 1u);
+  EXPECT_EQ(
+      resolve_points(parse_case(variant, write("variant", variant), refs()), "full", json::object())
+          .size(),
+      1u);
 }
 
 TEST_F(TempCases, ExtendRefusesAMissingBaseAndACycle) {
-  json a = json::parse(R"({"case": "a", "extend": "nothing", "title": "t", "source": "s", "checks": []})");
+  json a = json::parse(
+      R"({"case": "a", "extend": "nothing", "title": "t", "source": "s", "checks": []})");
   const std::string msg = message_of(a, write("a", a));
   EXPECT_NE(msg.find("a.json: extend: no case \"nothing\""), std::string::npos) << msg;
   a["extend"] = "b";
@@ -126,17 +132,21 @@ TEST_F(TempCases, ExtendRefusesAMissingBaseAndACycle) {
 TEST(CaseTemplates, ReasonsAreASentenceAndAMissNamesItsFinding) {
   json d = base_case("demo");
   d["checks"][0]["why"] = std::string(201, 'w');
-  EXPECT_NE(message_of(d, "cases/demo.json").find("checks[0].why: at most 200 characters (got 201)"),
-            std::string::npos);
+  EXPECT_NE(
+      message_of(d, "cases/demo.json").find("checks[0].why: at most 200 characters (got 201)"),
+      std::string::npos);
   d = base_case("demo");
   d["notes"] = std::string(301, 'n');
-  EXPECT_NE(message_of(d, "cases/demo.json").find("notes: at most 300 characters"), std::string::npos);
+  EXPECT_NE(message_of(d, "cases/demo.json").find("notes: at most 300 characters"),
+            std::string::npos);
   d = base_case("demo");
   d["checks"][0]["xfail"] = "a known miss";
-  EXPECT_NE(message_of(d, "cases/demo.json").find("checks[0].finding: a known miss names the finding"),
-            std::string::npos);
+  EXPECT_NE(
+      message_of(d, "cases/demo.json").find("checks[0].finding: a known miss names the finding"),
+      std::string::npos);
   d["checks"][0]["finding"] = "demo";
-  EXPECT_NE(message_of(d, "cases/demo.json").find("expected \"<file>.md#<anchor>\""), std::string::npos);
+  EXPECT_NE(message_of(d, "cases/demo.json").find("expected \"<file>.md#<anchor>\""),
+            std::string::npos);
   d["checks"][0]["finding"] = "demo.md#a-miss";
   EXPECT_EQ(parse_case(d, "cases/demo.json", refs()).checks[0].finding, "demo.md#a-miss");
 }
@@ -152,7 +162,8 @@ TEST(CaseTemplates, ACheckAgainstTheNumberAParameterWasChosenFromIsCalibrated) {
   auto point = [](double dt, double eta) {
     return json{{"parameters", {{"dt_us", dt}}}, {"measured", {{"viscosity_mPas", eta}}}};
   };
-  const auto r = evaluate_checks(c, refs(), json::array({point(0.05, 1.2), point(0.1, 1.2), point(0.05, 2.0)}));
+  const auto r = evaluate_checks(
+      c, refs(), json::array({point(0.05, 1.2), point(0.1, 1.2), point(0.05, 2.0)}));
   ASSERT_EQ(r.size(), 3u);
   EXPECT_EQ(r[0].status, Status::calibrated);
   EXPECT_NE(r[0].detail.find("channel_height_um was chosen"), std::string::npos) << r[0].detail;
@@ -162,6 +173,7 @@ TEST(CaseTemplates, ACheckAgainstTheNumberAParameterWasChosenFromIsCalibrated) {
   EXPECT_EQ(overall({r[0], r[1]}), Status::pass);
 
   d["assumed"][0]["calibrated_from"] = {{"reference", "table9.nothing"}};
-  EXPECT_NE(message_of(d, "cases/demo.json").find("assumed[0].calibrated_from.reference: no entry \"table9.nothing\""),
+  EXPECT_NE(message_of(d, "cases/demo.json")
+                .find("assumed[0].calibrated_from.reference: no entry \"table9.nothing\""),
             std::string::npos);
 }

@@ -47,5 +47,6 @@ TEST(CatalogueFindings, EveryLinkOfEveryCaseNamesAnEntry) {
       EXPECT_EQ(missing(a["finding"]), "") << c.name << ": assumed " << a["key"];
     }
   }
-  EXPECT_GT(links, 100u);  // the catalogue links its findings; none at all means the parser lost them
+  EXPECT_GT(links,
+            100u);  // the catalogue links its findings; none at all means the parser lost them
 }

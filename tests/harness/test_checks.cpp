@@ -100,7 +100,9 @@ TEST(Ordering, ConstantHoldsEveryPointWithinItsToleranceOfTheFirst) {
   d["checks"][0]["rel"] = 0.01;
   const Case c = parse_case(d, "cases/demo.json", refs());
   // The first point is the one with the smallest dt, whatever the file order.
-  EXPECT_EQ(evaluate_checks(c, refs(), json::array({point(0.2, 2.015), point(0.05, 2.0), point(0.1, 1.99)}))[0].status,
+  EXPECT_EQ(evaluate_checks(c, refs(),
+                            json::array({point(0.2, 2.015), point(0.05, 2.0), point(0.1, 1.99)}))[0]
+                .status,
             Status::pass);
   EXPECT_EQ(evaluate_checks(c, refs(), json::array({point(0.2, 2.03), point(0.05, 2.0)}))[0].status,
             Status::fail);

@@ -21,7 +21,8 @@ SteadyState stretch(Scene& scene, double halfway_tol) {
   scene.world.dt_us = 0.05;
   Progress quiet({}, false);
   const SteadyCriterion c{2000, 1e-4, halfway_tol, 20000, 4000000};
-  return run_to_steady(scene, [&] { return d_a_um(scene); }, c, quiet);
+  return run_to_steady(
+      scene, [&] { return d_a_um(scene); }, c, quiet);
 }
 
 }  // namespace
@@ -54,7 +55,8 @@ TEST(SteadyState, StopsAtMaxStepsUnconverged) {
   scene.world.dt_us = 0.05;
   Progress quiet({}, false);
   const SteadyCriterion c{2000, 1e-4, 0.01, 20000, 100000};
-  const SteadyState s = run_to_steady(scene, [&] { return d_a_um(scene); }, c, quiet);
+  const SteadyState s = run_to_steady(
+      scene, [&] { return d_a_um(scene); }, c, quiet);
   EXPECT_FALSE(s.converged);
   EXPECT_EQ(s.steps, 100000);
 }

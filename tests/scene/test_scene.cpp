@@ -21,7 +21,8 @@ class Spring final : public Effect {
     return 2.0 * std::sqrt(w.points[0].mass_pg / k_);
   }
   std::string health(const World& w) const override {
-    return w.points[0].x[0].norm() > 10 ? "amplitude " + std::to_string(w.points[0].x[0].norm()) : "";
+    return w.points[0].x[0].norm() > 10 ? "amplitude " + std::to_string(w.points[0].x[0].norm())
+                                        : "";
   }
 
  private:

@@ -43,7 +43,8 @@ inline Outcome run_guarded(Scene& scene, std::int64_t n, std::int64_t watch_ever
 }
 
 // The message a run that stopped must give: "<effect>: <quantity> ... at step N; <cause>".
-inline void expect_clear_message(const Outcome& o, std::string_view effect, std::string_view cause) {
+inline void expect_clear_message(const Outcome& o, std::string_view effect,
+                                 std::string_view cause) {
   ASSERT_TRUE(o.unstable);
   EXPECT_EQ(o.message.rfind(std::string(effect) + ":", 0), 0u) << o.message;
   EXPECT_NE(o.message.find(" at step "), std::string::npos) << o.message;

@@ -60,9 +60,11 @@ TEST(CaseKeys, EveryParameterHasATypeAUnitAndARangeAndOutOfRangeIsRefusedWithIt)
       if (named_for_a_unit(k.key)) {
         EXPECT_FALSE(k.unit.empty()) << where << " has no unit";
       }
-      const bool lo = std::isfinite(k.min) && k.min > -1e299, hi = std::isfinite(k.max) && k.max < 1e299;
+      const bool lo = std::isfinite(k.min) && k.min > -1e299,
+                 hi = std::isfinite(k.max) && k.max < 1e299;
       EXPECT_TRUE(lo && hi) << where << " has no finite range: " << k.expected();
-      for (const double bad : {lo ? (k.min_exclusive ? k.min : k.min - 1) : NAN, hi ? k.max * 2 + 1 : NAN}) {
+      for (const double bad :
+           {lo ? (k.min_exclusive ? k.min : k.min - 1) : NAN, hi ? k.max * 2 + 1 : NAN}) {
         if (std::isnan(bad)) continue;
         const std::string m = refusal(c, k.key, bad);
         EXPECT_NE(m.find(c.path), std::string::npos) << where << ": " << m;

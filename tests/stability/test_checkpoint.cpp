@@ -67,7 +67,8 @@ TEST(SceneState, RefusesASceneBuiltDifferently) {
     other.load_state(in);
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("does not match this scene"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("does not match this scene"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -131,9 +132,12 @@ TEST_F(PointCheckpointFile, ASecondSceneCountsItsStepsFromZero) {
 }
 
 TEST_F(PointCheckpointFile, RefusesAnotherRunsCheckpoint) {
-  EXPECT_NE(refusal({"case", "fedcba9876543210", "abc"}).find("checkpoint parameters_hash is"), std::string::npos);
-  EXPECT_NE(refusal({"other", "0123456789abcdef", "abc"}).find("checkpoint case is"), std::string::npos);
-  EXPECT_NE(refusal({"case", "0123456789abcdef", "def"}).find("checkpoint commit is"), std::string::npos);
+  EXPECT_NE(refusal({"case", "fedcba9876543210", "abc"}).find("checkpoint parameters_hash is"),
+            std::string::npos);
+  EXPECT_NE(refusal({"other", "0123456789abcdef", "abc"}).find("checkpoint case is"),
+            std::string::npos);
+  EXPECT_NE(refusal({"case", "0123456789abcdef", "def"}).find("checkpoint commit is"),
+            std::string::npos);
 }
 
 TEST_F(PointCheckpointFile, RefusesACorruptOrTruncatedCheckpoint) {

@@ -28,8 +28,7 @@ Domain box() {
 std::vector<Vec3> coincident_seeding(double gap_um, int pairs, std::uint64_t seed) {
   const Domain b = box();
   auto x = particles::seed_uniform(b, particles::particle_count(0.2, b.volume_um3(), kR_h), seed);
-  for (int k = 0; k < pairs; ++k)
-    x[2 * k + 1] = x[2 * k] + gap_um * Vec3(1, 2, 2).normalized();
+  for (int k = 0; k < pairs; ++k) x[2 * k + 1] = x[2 * k] + gap_um * Vec3(1, 2, 2).normalized();
   return x;
 }
 
@@ -52,7 +51,8 @@ TEST_P(Singularity, RelaxationStaysFiniteAndSeparatesThePairs) {
     const auto o = particles::measure_overlap(box(), x, kR_h);
     EXPECT_GE(o.d_min_um, 2 * kR_h * (1 - 1e-9)) << "gap " << gap << " seed " << seed;
   }
-  std::cout << "[hard case] relaxation with 5 pairs at gap " << gap << " um: finite, converged, d_min >= 2 r_h\n";
+  std::cout << "[hard case] relaxation with 5 pairs at gap " << gap
+            << " um: finite, converged, d_min >= 2 r_h\n";
 }
 
 // The same seedings run dynamically with DPD (m = 0.01 pg) at half the time step bound the
@@ -61,7 +61,8 @@ TEST_P(Singularity, DynamicsStayFiniteOrStopNamingTheCloseParticles) {
   Scene s;
   s.world.domain = box();
   s.world.points.push_back(resting_points("dps", coincident_seeding(GetParam(), 5, 1), 0.01));
-  s.add(std::make_unique<particles::ParticleEffect>(0, particles::paper_particles(kR_h, 10.0, "soft_sphere")));
+  s.add(std::make_unique<particles::ParticleEffect>(
+      0, particles::paper_particles(kR_h, 10.0, "soft_sphere")));
   s.world.dt_us = 0.5 * s.dt_bound().dt_us;
   s.check_time_step();
   const Outcome o = run_guarded(s, 2000, 1);

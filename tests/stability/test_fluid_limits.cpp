@@ -4,9 +4,9 @@
 // principle holds (every |u| within the wall speed plus the initial noise, up to a margin
 // for the lattice's overshoot) and no mass is lost; otherwise the watchdog stops the run
 // naming the fluid and the likely cause.
-#include <random>
 #include <cmath>
 #include <memory>
+#include <random>
 #include <sstream>
 
 #include "solver/fluid/fluid_effect.hpp"
@@ -42,7 +42,8 @@ std::unique_ptr<Channel> couette_start(double tau, double mach, Collision collis
   const double noise = kNoiseMach / std::sqrt(3.0) / std::sqrt(3.0);  // per component
   for (int k = 0; k < kHeight; ++k)
     for (int j = 0; j < kSide; ++j)
-      for (int i = 0; i < kSide; ++i) c->fluid->initialise_node(i, j, k, 1.0, noise * Vec3(u(rng), u(rng), u(rng)));
+      for (int i = 0; i < kSide; ++i)
+        c->fluid->initialise_node(i, j, k, 1.0, noise * Vec3(u(rng), u(rng), u(rng)));
   return c;
 }
 
@@ -69,7 +70,8 @@ TEST_P(FluidLimits, StaysBoundedOrStopsNamingTheFluid) {
   c->scene.check_time_step();
   const Outcome o = run_guarded(c->scene, 3000);
   std::ostringstream what;
-  what << "fluid tau " << l.tau << " Mach " << l.mach << (l.collision == Collision::bgk ? " bgk" : " trt");
+  what << "fluid tau " << l.tau << " Mach " << l.mach
+       << (l.collision == Collision::bgk ? " bgk" : " trt");
   record(what.str(), o);
   if (o.unstable) {
     expect_clear_message(o, "fluid", "likely cause");

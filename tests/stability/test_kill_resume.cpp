@@ -36,7 +36,8 @@ const std::string kCase = std::string(CYTOSOL_SOURCE_DIR) + "/cases/long_run_dri
 // Starts `cytosol run <case> --out <out> --quiet <extra>` with stderr to <out>.log.
 pid_t start(const std::string& case_path, const fs::path& out, std::vector<std::string> extra) {
   fs::create_directories(out);
-  std::vector<std::string> args = {kCytosol, "run", case_path, "--tier", "quick", "--out", out.string(), "--quiet"};
+  std::vector<std::string> args = {kCytosol, "run",   case_path,    "--tier",
+                                   "quick",  "--out", out.string(), "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -140,7 +141,8 @@ class KillAndResume : public ::testing::Test {
                        const std::string& result = "long_run_drift.quick.json", double rel = 0) {
     ASSERT_LE(run(case_path, dir_ / "whole"), 1);
     const pid_t pid = start(case_path, dir_ / "cut", every);
-    ASSERT_TRUE(kill_when_written(pid, dir_ / "cut" / kept)) << "the run ended before writing " << kept;
+    ASSERT_TRUE(kill_when_written(pid, dir_ / "cut" / kept))
+        << "the run ended before writing " << kept;
     ASSERT_FALSE(fs::exists(dir_ / "cut" / result));
     std::vector<std::string> resume = every;
     resume.push_back("--resume");
@@ -237,7 +239,8 @@ TEST_F(KillAndResume, AForeignCheckpointIsRefusedWithExitTwo) {
   std::vector<std::string> other = every;
   for (const char* a : {"--resume", "--set", "launch_velocity_mm_s=11"}) other.push_back(a);
   EXPECT_EQ(run(kCase, dir_ / "cut", other), 2);
-  EXPECT_NE(read_text(dir_ / "cut.log").find("parameters_hash"), std::string::npos) << read_text(dir_ / "cut.log");
+  EXPECT_NE(read_text(dir_ / "cut.log").find("parameters_hash"), std::string::npos)
+      << read_text(dir_ / "cut.log");
 }
 
 }  // namespace

@@ -46,19 +46,23 @@ std::unique_ptr<FilledCell> filled_rbc(double force_nN) {
   s.world.domain.periodic = {true, true, true};
   const Mesh rbc = make_rbc(1002);
   const Vec3 centre = Vec3::Constant(0.5 * kBox_um);
-  const auto seeded = confinement::seed_in_cell(rbc, 0.2, confinement::paper_cell_seeding(kR_h), 11);
-  s.world.points.push_back(resting_points("dps", confinement::place_in_cell(seeded.seeding, rbc, centre)));
+  const auto seeded =
+      confinement::seed_in_cell(rbc, 0.2, confinement::paper_cell_seeding(kR_h), 11);
+  s.world.points.push_back(
+      resting_points("dps", confinement::place_in_cell(seeded.seeding, rbc, centre)));
   const Vec3 centres[] = {centre};
   s.world.points.push_back(make_cell_points(rbc, centres, "rbc"));
   MembraneParams mp = paper_rbc_params();
   mp.k_visc = 0.5;  // stands in for the plasma's damping
   c->membrane = &s.add(std::make_unique<MembraneEffect>(MembraneModel(rbc, mp), 1, 1));
-  s.add(std::make_unique<particles::ParticleEffect>(0, particles::paper_particles(kR_h, 10.0, "soft_sphere")));
+  s.add(std::make_unique<particles::ParticleEffect>(
+      0, particles::paper_particles(kR_h, 10.0, "soft_sphere")));
   c->confinement = &s.add(std::make_unique<confinement::ConfinementEffect>(
       0, 1, rbc, 1, confinement::inner_confinement(kR_h)));
   c->loads = &s.add(std::make_unique<PointLoads>());
   const auto& x = s.world.points[1].x;
-  const std::size_t held = x.size() / 20;  // 5% of the nodes at each end, as the tweezers' end_fraction
+  const std::size_t held =
+      x.size() / 20;  // 5% of the nodes at each end, as the tweezers' end_fraction
   c->loads->add({1, end_nodes(x, held, true), Vec3(-force_nN, 0, 0)});
   c->loads->add({1, end_nodes(x, held, false), Vec3(force_nN, 0, 0)});
   s.world.dt_us = 0.5 * s.dt_bound().dt_us;
@@ -67,7 +71,8 @@ std::unique_ptr<FilledCell> filled_rbc(double force_nN) {
 }
 
 double axial_diameter(const std::vector<Vec3>& x) {
-  const auto [lo, hi] = std::minmax_element(x.begin(), x.end(), [](const Vec3& a, const Vec3& b) { return a.x() < b.x(); });
+  const auto [lo, hi] = std::minmax_element(
+      x.begin(), x.end(), [](const Vec3& a, const Vec3& b) { return a.x() < b.x(); });
   return hi->x() - lo->x();
 }
 
@@ -82,7 +87,9 @@ TEST_P(StretchRelease, NoInvertedTrianglesAndNoDpOutsideAfterRelease) {
   const std::int64_t phase = 4000;
   const Outcome pulled = run_guarded(s, phase, 100);
   const double d_pulled = axial_diameter(nodes);
-  record("RBC pulled with " + std::to_string(force) + " nN, dt " + std::to_string(s.world.dt_us) + " us", pulled);
+  record("RBC pulled with " + std::to_string(force) + " nN, dt " + std::to_string(s.world.dt_us) +
+             " us",
+         pulled);
   if (pulled.unstable) {
     expect_clear_message(pulled, pulled.message.substr(0, pulled.message.find(':')), " at step ");
     return;
@@ -91,12 +98,14 @@ TEST_P(StretchRelease, NoInvertedTrianglesAndNoDpOutsideAfterRelease) {
   const Outcome released = run_guarded(s, phase, 100);
   record("RBC released from " + std::to_string(force) + " nN", released);
   ASSERT_FALSE(released.unstable) << released.message;
-  const MembraneDiagnostics d = c->membrane->model().diagnostics(c->membrane->cell_positions(s.world, 0));
+  const MembraneDiagnostics d =
+      c->membrane->model().diagnostics(c->membrane->cell_positions(s.world, 0));
   EXPECT_EQ(d.inverted_triangles, 0);
   EXPECT_EQ(c->confinement->leaks(s.world), 0u);
   EXPECT_GT(d_pulled, d0);  // the pull did stretch it
-  std::cout << "[hard case]   D axial " << d0 << " -> " << d_pulled << " -> " << axial_diameter(nodes)
-            << " um, edge ratio " << d.min_edge_ratio << ".." << d.max_edge_ratio << "\n";
+  std::cout << "[hard case]   D axial " << d0 << " -> " << d_pulled << " -> "
+            << axial_diameter(nodes) << " um, edge ratio " << d.min_edge_ratio << ".."
+            << d.max_edge_ratio << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(UpToTenTimesThePaper, StretchRelease, ::testing::Values(1.0, 3.0, 10.0));

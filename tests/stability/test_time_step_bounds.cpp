@@ -53,7 +53,8 @@ std::unique_ptr<Scene> particle_scene() {
   s->world.domain = box;
   const std::size_t n = particles::particle_count(0.3, 8.0, 0.2);
   s->world.points.push_back(resting_points("dps", particles::seed_uniform(box, n, 7), 0.01));
-  s->add(std::make_unique<particles::ParticleEffect>(0, particles::paper_particles(0.2, 10.0, "soft_sphere")));
+  s->add(std::make_unique<particles::ParticleEffect>(
+      0, particles::paper_particles(0.2, 10.0, "soft_sphere")));
   return s;
 }
 
@@ -68,7 +69,7 @@ std::unique_ptr<Scene> confinement_scene() {
   s->world.points.push_back(resting_points("dps", dps, 0.01));
   s->world.points.push_back(resting_points("cell", nodes, 0.01));
   s->add(std::make_unique<confinement::ConfinementEffect>(0, 1, sphere, 1,
-                                                           confinement::inner_confinement(0.2)));
+                                                          confinement::inner_confinement(0.2)));
   return s;
 }
 
@@ -111,11 +112,13 @@ TEST_P(TimeStepBound, AtAndPastTheBoundIsRefusedWithTheBound) {
   }
   s->world.dt_us = std::nextafter(b.dt_us, 0.0);
   EXPECT_NO_THROW(s->check_time_step());
-  std::cout << "[hard case] " << b.effect << ": dt bound " << b.dt_us << " us, refused at and past it\n";
+  std::cout << "[hard case] " << b.effect << ": dt bound " << b.dt_us
+            << " us, refused at and past it\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryEffect, TimeStepBound,
-                         ::testing::Values(Case{"membrane", membrane_scene}, Case{"particles", particle_scene},
+                         ::testing::Values(Case{"membrane", membrane_scene},
+                                           Case{"particles", particle_scene},
                                            Case{"confinement", confinement_scene},
                                            Case{"coupling", coupling_scene}),
                          [](const auto& info) { return std::string(info.param.effect); });
@@ -127,7 +130,8 @@ TEST(TimeStepBound, SeparatesABoundedMembraneFromOneTheWatchdogStops) {
     auto s = membrane_scene();
     s->world.dt_us = factor * s->dt_bound().dt_us;
     auto& x = s->world.points[0].x;
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] += 0.02 * Vec3(std::sin(3.0 * i), std::cos(5.0 * i), std::sin(7.0 * i));
+    for (std::size_t i = 0; i < x.size(); ++i)
+      x[i] += 0.02 * Vec3(std::sin(3.0 * i), std::cos(5.0 * i), std::sin(7.0 * i));
     return s;
   };
   auto stable = kicked(0.9);
