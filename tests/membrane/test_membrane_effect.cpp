@@ -122,6 +122,7 @@ double energy_after(double dt_over_bound, int steps) {
   auto& effect = scene.add(
       std::make_unique<MembraneEffect>(MembraneModel(sphere, paper_sphere_params()), 0, 1));
   scene.world.dt_us = dt_over_bound * effect.dt_bound_us(scene.world);
+  scene.step_past_bound = true;  // the test steps past the bound on purpose, to see it blow up
   auto& x = scene.world.points[0].x;
   x = perturbed(x, 0.02, 8);
   scene.watch_every = 0;
