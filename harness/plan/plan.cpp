@@ -54,8 +54,8 @@ void name_points(std::vector<PointPlan>& points) {
   for (auto left = alike(keys); !left.empty();) {
     std::string best;
     std::size_t separated = 0;
-    for (const auto& [k, v] : points.front().parameters.items()) {
-      (void)v;
+    for (const auto& item : points.front().parameters.items()) {
+      const std::string& k = item.key();  // not a binding: clang 14 (ci/fuzz) cannot capture one
       const auto n = std::count_if(left.begin(), left.end(), [&](const auto& ij) {
         return points[ij.first].parameters[k] != points[ij.second].parameters[k];
       });
