@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include "harness/case_templates.hpp"
 #include "harness/effects.hpp"
@@ -20,6 +21,7 @@ namespace {
 // A case is a scene: its reasons are a sentence each, and what was measured to reach them is
 // in docs/findings/, linked by "finding".
 constexpr std::size_t kReasonChars = 200;
+constexpr std::size_t kVariantChars = 80;  // a name, scored as a row group of its own
 constexpr std::size_t kNotesChars = 300;
 
 std::string short_text(const json& obj, const std::string& key, std::size_t limit,
@@ -174,6 +176,32 @@ Calibration calibration(const json& a, const ProtocolSpec& p, const References& 
   return k;
 }
 
+// "null" (the measure without the physics under test) or "no_null" (why none exists), and
+// "rel_effect": a tolerance on r - null, the effect the check is about, held as abs.
+void parse_null(const json& j, const std::string& at, const std::string& path,
+                const References& refs, Check& k) {
+  if (j.contains("null")) {
+    if (!j["null"].is_number())
+      fail(path, at + "null",
+           "expected a number: the measure's value with the physics under test absent, got " +
+               j["null"].dump());
+    k.null = j["null"].get<double>();
+  }
+  k.no_null = short_text(j, "no_null", kReasonChars, path, at);
+  if (k.null && !k.no_null.empty())
+    fail(path, at + "no_null", "a check states its null or why none exists, not both");
+  if (!j.contains("rel_effect")) return;
+  if (!j["rel_effect"].is_number() || j["rel_effect"].get<double>() < 0)
+    fail(path, at + "rel_effect", "expected a non-negative number, got " + j["rel_effect"].dump());
+  if (!k.null) fail(path, at + "rel_effect", "a tolerance on the effect needs the check's null");
+  if (k.rel || k.abs)
+    fail(path, at + "rel_effect", "rel_effect replaces rel and abs: give one of them");
+  if (k.reference.empty() || !refs.at(k.reference).contains("value"))
+    fail(path, at + "rel_effect", "a tolerance on the effect needs a reference value");
+  k.rel_effect = j["rel_effect"].get<double>();
+  k.abs = *k.rel_effect * std::abs(refs.at(k.reference)["value"].get<double>() - *k.null);
+}
+
 Check parse_check(const json& j, const std::string& at, const Case& c, const References& refs) {
   if (!j.is_object()) fail(c.path, at, "expected an object");
   require_only(j, check_keys(), c.path, at);
@@ -189,6 +217,7 @@ Check parse_check(const json& j, const std::string& at, const Case& c, const Ref
   k.xfail = short_text(j, "xfail", kReasonChars, c.path, at);
   k.finding = finding_link(j, c.path, at);
   k.proxy = short_text(j, "proxy", kReasonChars, c.path, at);
+  k.variant = short_text(j, "variant", kVariantChars, c.path, at);
   if (!k.xfail.empty() && k.finding.empty())
     fail(c.path, at + "finding",
          "a known miss names the finding that measured it (\"<file>.md#<anchor>\")");
@@ -218,6 +247,9 @@ Check parse_check(const json& j, const std::string& at, const Case& c, const Ref
   const bool ref_bounds = !k.reference.empty() && refs.at(k.reference).contains("bounds");
   if (ref_bounds && !k.bounds)
     k.bounds = read_bounds(refs.at(k.reference)["bounds"], at + "reference");
+  k.over = get_string(j, "over", c.path, at);
+  if (!k.over.empty() && !find_key(c.protocol->parameters, k.over))
+    fail(c.path, at + "over", "expected a parameter of protocol " + c.protocol->name);
   k.along = get_string(j, "along", c.path, at);
   k.order = get_string(j, "order", c.path, at);
   if (!k.along.empty() || !k.order.empty()) {
@@ -228,17 +260,32 @@ Check parse_check(const json& j, const std::string& at, const Case& c, const Ref
            "expected increasing, decreasing or constant, got \"" + k.order + "\"");
     if (!k.reference.empty() || k.bounds || k.n_sigma)
       fail(c.path, at + "order", "an ordering check takes no reference, bounds or n_sigma");
+    if (j.contains("null") || j.contains("rel_effect"))
+      fail(c.path, at + "null",
+           "an ordering check compares its points with each other: its null is no dependence "
+           "along `along`, which a strict order fails; a constant order states no_null");
+    k.no_null = short_text(j, "no_null", kReasonChars, c.path, at);
     if ((k.order == "constant") != bool(k.rel || k.abs))
       fail(c.path, at + "order",
            "constant takes rel or abs (against the first point along `along`); increasing and "
            "decreasing take no tolerance");
     return k;
   }
+  parse_null(j, at, c.path, refs, k);
   const bool has_tol = k.rel || k.abs || k.n_sigma;
   if (!k.bounds && k.reference.empty())
     fail(c.path, at + "reference", "a check needs a reference or bounds");
   if (!k.bounds && !has_tol)
     fail(c.path, at + "rel", "a check against a value needs rel, abs or n_sigma");
+  const auto window = static_window(k, refs);
+  if (k.null && window && *k.null >= window->first && *k.null <= window->second) {
+    std::ostringstream msg;
+    msg << "the window [" << window->first << ", " << window->second << "] holds the null "
+        << *k.null
+        << ": the check would pass without the physics it tests (narrow it, or check the effect "
+           "itself with rel_effect)";
+    fail(c.path, at + "null", msg.str());
+  }
   return k;
 }
 
@@ -301,7 +348,14 @@ const std::vector<TopKey>& check_keys() {
       {"reference", "string", "an entry of reference/*.json", false},
       {"rel", "number >= 0", "relative tolerance: pass when |m - r| <= abs + rel |r|", false},
       {"abs", "number >= 0", "absolute tolerance, in the measure's unit", false},
-      {"n_sigma", "number >= 0", "pass when |m - r| <= n_sigma * standard error of m", false},
+      {"n_sigma", "number >= 0",
+       "pass when |m - r| <= n_sigma * standard error of m; beside rel or abs it adds to their "
+       "window (the paper's last digit or the model's systematic, plus the scatter)",
+       false},
+      {"over", "string",
+       "a parameter the matching points differ in only (`seed`: the seedings): the check judges "
+       "their mean, its standard error the scatter over them",
+       false},
       {"bounds", "[lo, hi]", "pass when lo <= m <= hi (or taken from the reference)", false},
       {"why", "string",
        "the reason for this tolerance, one sentence (at most 200 characters; required)", true},
@@ -315,6 +369,24 @@ const std::vector<TopKey>& check_keys() {
       {"proxy", "string",
        "how the checked point differs from the paper's experiment (e.g. no DPs where the table has "
        "them): the report scores it apart, never as a reproduction",
+       false},
+      {"null", "number",
+       "the measure's value with the physics under test absent (the bare fluid's viscosity for a "
+       "particle viscosity, v_inf for a wall effect, the relaxed diameter for a stretch): refused "
+       "when the check's window holds it",
+       false},
+      {"no_null", "string",
+       "why the check has no null (a health or conservation check, an invariance), one sentence; "
+       "a strictly ordered check needs neither: no dependence fails it",
+       false},
+      {"rel_effect", "number >= 0",
+       "tolerance on the effect itself: pass when |m - r| <= rel_effect |r - null| (needs null and "
+       "a reference value; replaces rel and abs)",
+       false},
+      {"variant", "string",
+       "the model setting, not the paper's default (Table A4, the group's friction rule), that the "
+       "point needs, as a short name (e.g. \"hybrid local area, c* 1.7 r_h\"): the report scores "
+       "each variant apart from the default model",
        false},
       {"for_each", "object",
        "key -> list of values (or \"sweep\": the case's sweep list of that parameter): one check "
@@ -493,6 +565,19 @@ std::vector<json> resolve_points(const Case& c, const std::string& tier, const j
       out.push_back(p);
     }
   return out;
+}
+
+std::optional<std::pair<double, double>> static_window(const Check& k, const References& refs) {
+  if (!k.order.empty()) return std::nullopt;
+  double lo = -INFINITY, hi = INFINITY;
+  if (k.bounds) lo = k.bounds->first, hi = k.bounds->second;
+  if ((k.rel || k.abs) && !k.reference.empty() && refs.at(k.reference).contains("value")) {
+    const double r = refs.at(k.reference)["value"].get<double>();
+    const double tol = k.abs.value_or(0.0) + k.rel.value_or(0.0) * std::abs(r);
+    lo = std::max(lo, r - tol), hi = std::min(hi, r + tol);
+  }
+  if (!std::isfinite(lo) && !std::isfinite(hi)) return std::nullopt;
+  return std::make_pair(lo, hi);
 }
 
 bool point_matches(const json& point, const json& at) {

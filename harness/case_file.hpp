@@ -21,6 +21,16 @@ struct Check {
   std::string xfail;    // non-empty: a known miss, with its cause
   std::string finding;  // "<file>.md#<anchor>" in docs/findings/
   std::string proxy;    // non-empty: the point is not the paper's experiment, and how it differs
+  std::string variant;  // non-empty: the model setting, not the paper's, that the point needs
+  // The measure's value with the physics under test absent (the bare fluid's viscosity, v_inf
+  // without walls, the relaxed cell's diameter): a window that holds it tests nothing.
+  std::optional<double> null;
+  std::string no_null;  // why no such value exists (a health check, an invariance)
+  // A tolerance on the effect itself, relative to r - null: turned into abs by the parser.
+  std::optional<double> rel_effect;
+  // A parameter the matching points differ in only (the seedings: `seed`): the check judges
+  // their mean, with its standard error.
+  std::string over;
   // An ordering check: over the matching points sorted by `along`, the measure
   // must rise ("increasing") or fall ("decreasing") strictly.
   std::string along, order;
@@ -72,6 +82,11 @@ std::vector<json> resolve_points(const Case& c, const std::string& tier, const j
 // "unknown parameter of protocol P", and for a key in the retired `_fg` spelling the key that
 // replaced it (the mass unit 1e-15 kg is a picogram).
 std::string unknown_parameter(const ProtocolSpec& p, const std::string& key);
+
+// The values a check passes for, as far as the case alone fixes them (bounds, a reference with
+// rel or abs, their intersection; n_sigma may widen it in the run); none for an ordering or a
+// check on the scatter alone.
+std::optional<std::pair<double, double>> static_window(const Check& k, const References& refs);
 
 // True when every key of `at` has the same value in `point`.
 bool point_matches(const json& point, const json& at);

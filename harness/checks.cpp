@@ -30,10 +30,6 @@ bool within_tolerance(double m, double r, double rel, double abs) {
   return std::isfinite(m) && std::abs(m - r) <= abs + rel * std::abs(r);
 }
 
-bool within_sigma(double m, double r, double stderr_m, double n_sigma) {
-  return std::isfinite(m) && std::isfinite(stderr_m) && std::abs(m - r) <= n_sigma * stderr_m;
-}
-
 bool within_bounds(double m, double lo, double hi) {
   return std::isfinite(m) && m >= lo && m <= hi;
 }
@@ -66,6 +62,8 @@ CheckResult evaluate_one(const Case& c, const Check& k, const CheckResult& base,
   }
   const double m = measured[k.measure].get<double>();
   r.measured = m;
+  if (measured.contains(k.measure + "_stderr") && measured[k.measure + "_stderr"].is_number())
+    r.measured_stderr = measured[k.measure + "_stderr"].get<double>();
   bool ok = true;
   if (k.bounds) {
     ok = within_bounds(m, k.bounds->first, k.bounds->second);
@@ -73,13 +71,24 @@ CheckResult evaluate_one(const Case& c, const Check& k, const CheckResult& base,
   if (!k.reference.empty() && refs.at(k.reference).contains("value")) {
     const double ref = refs.at(k.reference)["value"].get<double>();
     r.reference = ref;
-    if (k.rel || k.abs) ok = ok && within_tolerance(m, ref, k.rel.value_or(0), k.abs.value_or(0));
+    // The stated tolerance (the paper's last digit, the model's systematic) plus n_sigma
+    // standard errors of the scatter; one seeding has no scatter to add.
+    double allowed = k.abs.value_or(0.0) + k.rel.value_or(0.0) * std::abs(ref);
+    bool known = k.rel || k.abs;
     if (k.n_sigma) {
       const std::string se = k.measure + "_stderr";
       const double s = measured.contains(se) ? measured[se].get<double>() : NAN;
       // A reference that is itself a noisy measurement (another code's) gives its own error.
-      const double s_ref = refs.at(k.reference).value("stderr", 0.0);
-      ok = ok && within_sigma(m, ref, std::hypot(s, s_ref), *k.n_sigma);
+      const double sigma = std::hypot(s, refs.at(k.reference).value("stderr", 0.0));
+      if (std::isfinite(sigma)) allowed += *k.n_sigma * sigma, known = true;
+    }
+    if (k.rel || k.abs || k.n_sigma) ok = ok && known && within_tolerance(m, ref, 0.0, allowed);
+    // The scatter may widen the window over the null: then the check tests nothing.
+    if (k.null && k.n_sigma && within_tolerance(*k.null, ref, 0.0, allowed)) {
+      r.status = Status::error;
+      r.detail = "the window widened by the scatter holds the null " + std::to_string(*k.null) +
+                 ": more seedings, or a check on the effect";
+      return r;
     }
   }
   const Calibration* cal = ok && k.xfail.empty() ? calibrated_by(c, k, point) : nullptr;
@@ -94,6 +103,39 @@ CheckResult evaluate_one(const Case& c, const Check& k, const CheckResult& base,
   }
   return r;
 }
+// One point per group of the matching points that differ only in `over`: the measure's mean,
+// and its standard error when there are two or more.
+std::vector<json> means_over(const Check& k, const std::vector<const json*>& pts) {
+  std::vector<json> groups;
+  std::vector<std::vector<double>> values;
+  for (const json* p : pts) {
+    json key = (*p)["parameters"];
+    key.erase(k.over);
+    auto g = std::find_if(groups.begin(), groups.end(),
+                          [&](const json& x) { return x["parameters"] == key; });
+    if (g == groups.end()) {
+      groups.push_back({{"parameters", key}, {"measured", json::object()}});
+      values.emplace_back();
+      g = groups.end() - 1;
+    }
+    const json& m = (*p)["measured"];
+    values[g - groups.begin()].push_back(
+        m.contains(k.measure) && m[k.measure].is_number() ? m[k.measure].get<double>() : NAN);
+  }
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const std::vector<double>& v = values[i];
+    const double n = static_cast<double>(v.size());
+    double mean = 0.0, ss = 0.0;
+    for (double x : v) mean += x / n;
+    for (double x : v) ss += (x - mean) * (x - mean);
+    if (std::isnan(mean)) continue;  // a seeding that did not measure it: the check says so
+    groups[i]["measured"][k.measure] = mean;
+    if (v.size() > 1) groups[i]["measured"][k.measure + "_stderr"] = std::sqrt(ss / (n - 1) / n);
+    groups[i]["seedings"] = v.size();
+  }
+  return groups;
+}
+
 // Strictly monotone, or constant within a tolerance, along a parameter over the matching points.
 CheckResult evaluate_order(const Check& k, CheckResult r, const std::vector<const json*>& pts) {
   std::vector<std::pair<double, double>> xy;
@@ -141,10 +183,14 @@ std::vector<CheckResult> evaluate_checks(const Case& c, const References& refs,
     base.xfail = k.xfail;
     base.finding = k.finding;
     base.proxy = k.proxy;
+    base.variant = k.variant;
     base.rel = k.rel;
     base.abs = k.abs;
     base.n_sigma = k.n_sigma;
     base.bounds = k.bounds;
+    base.null = k.null;
+    base.rel_effect = k.rel_effect;
+    base.no_null = k.no_null;
     base.at = k.at;
     std::vector<const json*> matching;
     for (const auto& p : points)
@@ -153,15 +199,30 @@ std::vector<CheckResult> evaluate_checks(const Case& c, const References& refs,
       base.status = Status::skip;
       base.detail = "no point of this run matches its at (not in this tier, or left out by --only)";
       out.push_back(base);
-    } else if (!k.order.empty()) {
+      continue;
+    }
+    // Seedings of one point become one point: their mean and its standard error.
+    std::vector<json> means;
+    if (!k.over.empty()) {
+      means = means_over(k, matching);
+      matching.clear();
+      for (const json& g : means) matching.push_back(&g);
+    }
+    if (!k.order.empty()) {
       out.push_back(evaluate_order(k, base, matching));
-    } else {
-      for (const json* p : matching) {
-        CheckResult r = evaluate_one(c, k, base, *p, refs);
-        // A check over several points says which point each result judged.
-        if (matching.size() > 1) r.at = (*p)["parameters"];
-        out.push_back(r);
+      continue;
+    }
+    for (const json* p : matching) {
+      CheckResult r = evaluate_one(c, k, base, *p, refs);
+      // A check over several points says which point each result judged.
+      if (matching.size() > 1 || !k.over.empty()) r.at = (*p)["parameters"];
+      if (!k.over.empty()) {
+        const int n = p->value("seedings", 0);
+        const std::string mean = n == 1 ? "one point over " + k.over + ", no scatter"
+                                        : "mean of " + std::to_string(n) + " points over " + k.over;
+        r.detail = r.detail.empty() ? mean : mean + "; " + r.detail;
       }
+      out.push_back(r);
     }
   }
   return out;
@@ -187,16 +248,21 @@ json to_json(const CheckResult& r) {
     j[key] = v ? json(*v) : json();
   };
   opt("measured", r.measured);
+  if (r.measured_stderr) j["measured_stderr"] = *r.measured_stderr;
   opt("reference", r.reference);
   opt("rel", r.rel);
   opt("abs", r.abs);
   opt("n_sigma", r.n_sigma);
+  if (r.null) j["null"] = *r.null;
+  if (r.rel_effect) j["rel_effect"] = *r.rel_effect;
+  if (!r.no_null.empty()) j["no_null"] = r.no_null;
   if (r.bounds) j["bounds"] = {r.bounds->first, r.bounds->second};
   if (!r.reference_name.empty()) j["reference_name"] = r.reference_name;
   if (!r.at.empty()) j["at"] = r.at;
   if (!r.xfail.empty()) j["xfail"] = r.xfail;
   if (!r.finding.empty()) j["finding"] = r.finding;
   if (!r.proxy.empty()) j["proxy"] = r.proxy;
+  if (!r.variant.empty()) j["variant"] = r.variant;
   if (!r.detail.empty()) j["detail"] = r.detail;
   return j;
 }

@@ -13,14 +13,13 @@ std::string to_string(Status s);
 
 // |m - r| <= abs + rel |r|
 bool within_tolerance(double measured, double reference, double rel, double abs);
-// |m - r| <= n_sigma * stderr
-bool within_sigma(double measured, double reference, double stderr_m, double n_sigma);
 bool within_bounds(double measured, double lo, double hi);
 
 struct CheckResult {
-  std::string name, measure, reference_name, unit, why, xfail, finding, proxy;
+  std::string name, measure, reference_name, unit, why, xfail, finding, proxy, variant;
   json at;
-  std::optional<double> measured, reference, rel, abs, n_sigma;
+  std::optional<double> measured, measured_stderr, reference, rel, abs, n_sigma, null, rel_effect;
+  std::string no_null;
   std::optional<std::pair<double, double>> bounds;
   Status status = Status::skip;
   std::string detail;

@@ -51,11 +51,14 @@ SCORE_COLUMNS = {"reproduced": ("PASS",), "calibrated": ("CALIBRATED",), "xfail"
                  "failed": ("FAIL", "XPASS", "ERROR"), "not run": ("SKIP",), "proxy": ()}
 
 
-def score_rows(results, refs):
+def score_rows(results, refs, variant=None):
     """{paper table: Counter of SCORE_COLUMNS} over the checks against the paper's own numbers in
-    the results without a label (a labelled result is a variant: the model-change section compares it)."""
+    the results without a label (a labelled result is a model change: its own section compares it),
+    under the default model (variant None) or the named variant (a check's model setting)."""
     rows = {}
     for table, c in _paper_checks(results, refs):
+        if c.get("variant") != variant:
+            continue
         column = next(k for k, v in SCORE_COLUMNS.items() if c.get("status") in v)
         if c.get("proxy") and column != "not run":
             column = "proxy"
@@ -113,11 +116,23 @@ def _bias_section(results, refs):
             Table(["paper", "rows", "high", "low", "deviation", "p (sign test)"], rows, id="biases")]
 
 
-def score(results, refs):
-    rows = score_rows(results, refs)
+def variants(results, refs):
+    """The model variants the paper checks name, sorted."""
+    return sorted({c["variant"] for _, c in _paper_checks(results, refs) if c.get("variant")})
+
+
+def _score_table(results, refs, variant):
+    rows = score_rows(results, refs, variant)
     body = [[table] + [str(rows[table][k]) for k in SCORE_COLUMNS] for table in sorted(rows)]
     total = sum(rows.values(), Counter())
     body.append(["all"] + [str(total[k]) for k in SCORE_COLUMNS])
+    return Table(["paper"] + list(SCORE_COLUMNS), body, id="score" if variant is None else "")
+
+
+def score(results, refs):
+    per_variant = []
+    for v in variants(results, refs):
+        per_variant += [Para(f"Variant: {v}.", "note"), _score_table(results, refs, v)]
     return [Heading("Score against the paper"),
             Para("Each check against a number of the paper, by the table (figure or section) it comes from, in the "
                  "results without a label. Reproduced: within its tolerance. Calibrated: within tolerance, but a "
@@ -126,7 +141,12 @@ def score(results, refs):
                  "Proxy: a check that ran on a point that is not the paper's experiment (the check says how), "
                  "whatever its status.",
                  "note"),
-            Table(["paper"] + list(SCORE_COLUMNS), body, id="score"), *_bias_section(results, refs)]
+            Para("Under the default model: the paper's Table A4 and the group's friction rule.", "note"),
+            _score_table(results, refs, None),
+            Para("The checks whose point needs a model setting that is not the paper's default, scored apart, "
+                 "one table per variant." if per_variant else "No check needs a setting beyond the default "
+                 "model.", "note"),
+            *per_variant, *_bias_section(results, refs)]
 
 
 def cases(results):
@@ -211,10 +231,15 @@ def _difference(c):
 
 
 def _tolerance(c):
-    parts = [f"rel {number(c['rel'])}" if c.get("rel") else "", f"abs {number(c['abs'])}" if c.get("abs") else "",
+    # A tolerance on the effect shows as that, with the null it is measured from.
+    effect = f"{number(c['rel_effect'])} of the effect (abs {number(c.get('abs'))})" if c.get("rel_effect") else ""
+    abs_part = f"abs {number(c['abs'])}" if c.get("abs") and not effect else ""
+    null = f"null {number(c['null'])}" if is_number(c.get("null")) else ""
+    parts = [effect, f"rel {number(c['rel'])}" if c.get("rel") else "", abs_part,
              f"{number(c['n_sigma'])} σ" if c.get("n_sigma") else "",
              f"bounds [{number(c['bounds'][0])}, {number(c['bounds'][1])}]" if c.get("bounds") else ""]
-    return " + ".join(p for p in parts if p) or "–"
+    tolerance = " + ".join(p for p in parts if p) or "–"
+    return f"{tolerance}; {null}" if null else tolerance
 
 
 FINDINGS = Path(__file__).resolve().parent.parent / "docs" / "findings"

@@ -74,9 +74,14 @@ def axis_label(name, unit=None, units=None):
 
 
 def number(x, digits=4):
-    """A number for a table: 4 significant digits, '–' for missing or non-finite."""
+    """A number for a table: 4 significant digits, '–' for missing or non-finite; a list or an
+    object (an assumed value such as the seeds [1, 2, 3]) element by element."""
     if x is None or isinstance(x, str):
         return "–" if x is None else x
+    if isinstance(x, (list, tuple)):
+        return "[" + ", ".join(number(v, digits) for v in x) + "]"
+    if isinstance(x, dict):
+        return ", ".join(f"{k} {number(v, digits)}" for k, v in x.items())
     if isinstance(x, bool):
         return str(x)
     if not math.isfinite(x):

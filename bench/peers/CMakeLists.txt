@@ -4,8 +4,12 @@
 find_path(PALABOS_INCLUDE_DIR palabos3D.h PATH_SUFFIXES palabos)
 find_library(PALABOS_LIBRARY plb)
 find_library(TINYXML_LIBRARY tinyxml)
-find_package(MPI COMPONENTS CXX QUIET)
-find_package(Python3 COMPONENTS Development QUIET)  # Palabos's co-processor header uses it
+# MPI is probed only beside Palabos: python3-vtk9 (ci/deps) brings Open MPI's wrappers without
+# its headers, and FindMPI's probe of those stops the configure.
+if(PALABOS_INCLUDE_DIR AND PALABOS_LIBRARY)
+  find_package(MPI COMPONENTS CXX QUIET)
+  find_package(Python3 COMPONENTS Development QUIET)  # Palabos's co-processor header uses it
+endif()
 if(PALABOS_INCLUDE_DIR AND PALABOS_LIBRARY AND TINYXML_LIBRARY AND MPI_CXX_FOUND AND Python3_Development_FOUND)
   add_executable(peer_palabos_box EXCLUDE_FROM_ALL palabos_box.cpp)
   # Debian builds libplb with MPI; its headers must see the same configuration.

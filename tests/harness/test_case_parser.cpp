@@ -246,3 +246,33 @@ TEST(CaseParser, RefusesABadSnapshotRequestNamingTheKey) {
   doc["tiers"]["quick"]["snapshots"] = {{"every", 1}};
   expect_refused(doc, {"tiers.quick.snapshots.every", "unknown key (expected every_us, fluid)"});
 }
+
+TEST(CaseParser, RefusesAWindowThatHoldsItsNull) {
+  json d = valid();
+  d["checks"][0]["null"] = 1.205;  // inside 1.2 +- 1%
+  expect_refused(d, {"checks[0].null", "holds the null 1.205"});
+  d["checks"][0]["null"] = 1.0;  // the same check, its null outside
+  EXPECT_EQ(parse_case(d, "cases/demo.json", refs()).checks[0].null, 1.0);
+}
+
+TEST(CaseParser, RefusesANullAndAReasonForNone) {
+  json d = valid();
+  d["checks"][0]["null"] = 1.0;
+  d["checks"][0]["no_null"] = "a health check";
+  expect_refused(d, {"checks[0].no_null", "not both"});
+}
+
+TEST(CaseParser, TurnsAToleranceOnTheEffectIntoItsWindow) {
+  json d = valid();
+  d["checks"][0].erase("rel");
+  d["checks"][0]["null"] = 1.0;
+  d["checks"][0]["rel_effect"] = 0.1;  // 10% of the effect 1.2 - 1.0
+  const Check k = parse_case(d, "cases/demo.json", refs()).checks[0];
+  ASSERT_TRUE(k.abs);
+  EXPECT_NEAR(*k.abs, 0.02, 1e-15);
+  d["checks"][0]["rel"] = 0.01;
+  expect_refused(d, {"checks[0].rel_effect", "replaces rel and abs"});
+  d["checks"][0].erase("rel");
+  d["checks"][0].erase("null");
+  expect_refused(d, {"checks[0].rel_effect", "needs the check's null"});
+}

@@ -27,20 +27,27 @@ std::vector<json> full_points(const std::string& name, const json& at) {
   return out;
 }
 
-TEST(CatalogueCopies, TheFrictionCasesDpPointIsRbcReleasesWithOnlyTheFrictionChanged) {
-  const std::vector<json> copy = full_points("rbc_release_friction", {{"phi", 0.485}});
-  const std::vector<json> original =
-      full_points("rbc_release", {{"phi", 0.485}, {"c_star_r_h", 1.7}});
-  ASSERT_EQ(copy.size(), 1u);
-  ASSERT_EQ(original.size(), 1u);
+void expect_only_the_friction_changed(const json& copy, const json& original) {
   const std::set<std::string> changed = {"coupling_rule", "coupling_pg_us"};
-  for (const auto& [key, value] : original[0].items()) {
+  for (const auto& [key, value] : original.items()) {
     if (changed.count(key)) continue;
-    ASSERT_TRUE(copy[0].contains(key)) << key;
-    EXPECT_EQ(copy[0][key], value)
-        << "rbc_release_friction's DP point differs from rbc_release's in " << key;
+    ASSERT_TRUE(copy.contains(key)) << key;
+    EXPECT_EQ(copy[key], value) << "rbc_release_friction's DP point differs from rbc_release's in "
+                                << key;
   }
-  EXPECT_NE(copy[0]["coupling_rule"], original[0]["coupling_rule"]);
+  EXPECT_NE(copy["coupling_rule"], original["coupling_rule"]);
+}
+
+TEST(CatalogueCopies, TheFrictionCasesDpPointIsRbcReleasesWithOnlyTheFrictionChanged) {
+  for (int seed = 1; seed <= 5; ++seed) {  // every seeding of the full tier
+    const std::vector<json> copy =
+        full_points("rbc_release_friction", {{"phi", 0.485}, {"seed", seed}});
+    const std::vector<json> original =
+        full_points("rbc_release", {{"phi", 0.485}, {"c_star_r_h", 1.7}, {"seed", seed}});
+    ASSERT_EQ(copy.size(), 1u) << "seed " << seed;
+    ASSERT_EQ(original.size(), 1u) << "seed " << seed;
+    expect_only_the_friction_changed(copy[0], original[0]);
+  }
 }
 
 }  // namespace

@@ -23,18 +23,12 @@ TEST(Tolerance, NonFiniteNeverPasses) {
   EXPECT_FALSE(within_tolerance(NAN, 1.0, 1e9, 1e9));
   EXPECT_FALSE(within_tolerance(INFINITY, 1.0, 1e9, 1e9));
   EXPECT_FALSE(within_bounds(NAN, -1e9, 1e9));
-  EXPECT_FALSE(within_sigma(1.0, 1.0, NAN, 3));
 }
 
 TEST(Tolerance, BoundsAreInclusive) {
   EXPECT_TRUE(within_bounds(14.2, 14.2, 14.25));
   EXPECT_TRUE(within_bounds(14.25, 14.2, 14.25));
   EXPECT_FALSE(within_bounds(14.26, 14.2, 14.25));
-}
-
-TEST(Tolerance, SigmaUsesTheStandardError) {
-  EXPECT_TRUE(within_sigma(1.2, 1.0, 0.1, 2.0));
-  EXPECT_FALSE(within_sigma(1.21, 1.0, 0.1, 2.0));
 }
 
 TEST(Statuses, XfailAndXpassAndSkip) {
@@ -141,3 +135,51 @@ TEST_F(SigmaReferences, CombineTheReferencesOwnStandardError) {
 }
 
 }  // namespace
+
+namespace {
+// A parallel-plate check over seedings: Table A5's 2.8 mPa s at phi 0.5, r_h 0.5, gamma 1.5.
+json seeded_case(const json& extra) {
+  json d = json::parse(R"({
+    "case": "demo", "title": "t", "source": "s", "protocol": "parallel_plates",
+    "effects": ["fluid", "particles", "coupling", "point_loads"], "tiers": {"quick": {}},
+    "checks": [{"measure": "viscosity_mPas", "over": "seed", "rel": 0.01, "null": 1.2,
+                "reference": "tableA5.phi0.5.r0.5.g1.5.viscosity_mPas", "why": "w"}]
+  })");
+  d["checks"][0].update(extra);
+  return d;
+}
+json seedings(std::initializer_list<double> eta) {
+  json pts = json::array();
+  int seed = 1;
+  for (double e : eta)
+    pts.push_back(
+        {{"parameters", {{"seed", seed++}, {"phi", 0.5}}}, {"measured", {{"viscosity_mPas", e}}}});
+  return pts;
+}
+std::vector<CheckResult> judged(const json& extra, const json& points) {
+  return evaluate_checks(parse_case(seeded_case(extra), "cases/demo.json", refs()), refs(), points);
+}
+}  // namespace
+
+TEST(Seedings, ACheckOverSeedsJudgesTheirMeanOnce) {
+  const auto r = judged(json::object(), seedings({2.7, 2.9, 2.8, 3.0}));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_NEAR(*r[0].measured, 2.85, 1e-12);
+  EXPECT_EQ(r[0].status, Status::fail);  // 1% of 2.8 leaves out 2.85
+  EXPECT_NE(r[0].detail.find("mean of 4 points over seed"), std::string::npos) << r[0].detail;
+  EXPECT_FALSE(r[0].at.contains("seed"));
+}
+
+TEST(Seedings, TheScatterAddsToTheStatedTolerance) {
+  // standard error of the four: 0.0645, so 1% of 2.8 and 2 of them hold 2.85
+  EXPECT_EQ(judged({{"n_sigma", 2}}, seedings({2.7, 2.9, 2.8, 3.0}))[0].status, Status::pass);
+  // one seeding has no scatter: the stated tolerance alone
+  EXPECT_EQ(judged({{"n_sigma", 2}}, seedings({2.85}))[0].status, Status::fail);
+  EXPECT_EQ(judged({{"n_sigma", 2}}, seedings({2.81}))[0].status, Status::pass);
+}
+
+TEST(Seedings, AScatterThatHoldsTheNullIsAnError) {
+  const auto r = judged({{"n_sigma", 2}}, seedings({1.0, 5.0}));  // 3 +- 2: 1.2 inside 2 se
+  EXPECT_EQ(r[0].status, Status::error);
+  EXPECT_NE(r[0].detail.find("holds the null"), std::string::npos) << r[0].detail;
+}

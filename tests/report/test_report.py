@@ -54,7 +54,7 @@ class ReportTest(support.RenderedEverything, unittest.TestCase):
         for f in (json.loads(p.read_text()) for p in Path(self.results).glob("*.json")):
             for c in [] if f.get("label") else f["checks"]:
                 name = c.get("reference_name", "")
-                if refs.table(name) and not name.startswith("espresso."):
+                if refs.table(name) and not name.startswith("espresso.") and not c.get("variant"):
                     hand[c["status"]] += 1
         rows = support.read_html(self.html)[0]["score"]
         self.assertEqual(rows[0], ["paper", "reproduced", "calibrated", "xfail", "failed", "not run", "proxy"])
@@ -154,6 +154,10 @@ class FigureTest(unittest.TestCase):
 
 
 class NamesTest(unittest.TestCase):
+    def test_an_assumed_list_or_object_reads_element_by_element(self):
+        self.assertEqual(names.number([1, 2.5, None]), "[1, 2.5, –]")
+        self.assertEqual(names.number({"box_um": 50, "phi": [0.5]}), "box_um 50, phi [0.5]")
+
     def test_axis_labels_carry_units(self):
         self.assertEqual(names.axis_label("viscosity_mPas"), "viscosity (mPa s)")
         self.assertEqual(names.axis_label("shear_rate_s"), "shear rate (1/s)")
@@ -205,6 +209,14 @@ class BiasTest(unittest.TestCase):
         results = self.plates([1.0, 1.0])
         results[0].data["checks"][1]["proxy"] = "no DPs where the table has them"
         self.assertEqual(content.score_rows(results, self.refs)["Table 5"], Counter({"reproduced": 1, "proxy": 1}))
+
+    def test_a_variant_is_scored_apart_from_the_default_model(self):
+        results = self.plates([1.0, 1.0, 1.0])
+        for c in results[0].data["checks"][1:]:
+            c["variant"] = "c* 1.7 r_h"
+        self.assertEqual(content.score_rows(results, self.refs)["Table 5"], Counter({"reproduced": 1}))
+        self.assertEqual(content.score_rows(results, self.refs, "c* 1.7 r_h")["Table 5"], Counter({"reproduced": 2}))
+        self.assertEqual(content.variants(results, self.refs), ["c* 1.7 r_h"])
 
     def test_every_row_high_is_a_bias_and_a_mixed_table_is_not(self):
         found = content.biases(self.plates([1.08, 1.1, 1.12, 1.15, 1.09, 1.11]), self.refs)
