@@ -7,6 +7,7 @@
 // per triangle, since sum m_i = 0 and sum x_i x m_i = 0.
 #include <span>
 
+#include "solver/membrane/cell_geometry.hpp"
 #include "solver/membrane/membrane_params.hpp"
 #include "solver/membrane/membrane_reference.hpp"
 
@@ -21,8 +22,11 @@ void add_local_area_forces(const MembraneReference& ref, double k_al, LocalAreaF
 // That E, nN um; the gradient form's energy.
 double local_area_energy(const MembraneReference& ref, double k_al, std::span<const Vec3> x);
 
-// k_ag in nN/um; area_um2 is the cell's current total area S.
-void add_global_area_forces(const MembraneReference& ref, double k_ag, double area_um2,
-                            std::span<const Vec3> x, std::span<Vec3> f);
+// The OIF terms that live on the triangles, in one pass: local area, global area (k_ag in
+// nN/um) and volume (volume_force.hpp), from the cell's geometry g at x. Each triangle's nodes
+// are read and its forces written once; where both area terms take the centroid form their
+// strengths add. Adds to f (nN) the terms with a non-zero coefficient.
+void add_triangle_forces(const MembraneReference& ref, const MembraneParams& p,
+                         const CellGeometry& g, std::span<const Vec3> x, std::span<Vec3> f);
 
 }  // namespace cytosol

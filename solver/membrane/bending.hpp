@@ -8,10 +8,8 @@
 
 namespace cytosol {
 
-// Adds the forces (nN) on A, B, C, D of every edge to f; k_b in nN um.
-void add_bending_forces(const MembraneReference& ref, double k_b, std::span<const Vec3> x,
-                        std::span<Vec3> f);
-
+// The forces are -k_b (theta - theta0) d theta / d x on A, B, C, D (edge_forces.hpp); k_b in
+// nN um.
 double bending_energy(const MembraneReference& ref, double k_b, std::span<const Vec3> x);
 
 }  // namespace cytosol

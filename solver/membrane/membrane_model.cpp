@@ -5,8 +5,9 @@
 
 #include "solver/membrane/area_forces.hpp"
 #include "solver/membrane/bending.hpp"
+#include "solver/membrane/cell_geometry.hpp"
+#include "solver/membrane/edge_forces.hpp"
 #include "solver/membrane/stretching.hpp"
-#include "solver/membrane/viscosity.hpp"
 #include "solver/membrane/volume_force.hpp"
 #include "solver/mesh/measures.hpp"
 
@@ -37,15 +38,14 @@ void MembraneModel::add_forces(std::span<const Vec3> x, std::span<const Vec3> v,
   require_size("positions", x.size(), nodes());
   require_size("forces", f.size(), nodes());
   if (p.k_visc != 0.0 || !v.empty()) require_size("velocities", v.size(), nodes());
-  if (p.k_s != 0.0 || p.k_slin != 0.0) add_stretching_forces(ref_, p.k_s, p.k_slin, x, f);
-  if (p.k_b != 0.0) add_bending_forces(ref_, p.k_b, x, f);
-  if (p.k_al != 0.0) add_local_area_forces(ref_, p.k_al, p.local_area, x, f);
-  if (p.k_ag != 0.0 || p.k_v != 0.0) {
-    const AreaVolume now = area_and_volume(x, ref_.triangles);
-    if (p.k_ag != 0.0) add_global_area_forces(ref_, p.k_ag, now.area_um2, x, f);
-    if (p.k_v != 0.0) add_volume_forces(ref_, p.k_v, now.volume_um3, x, f);
-  }
-  if (p.k_visc != 0.0) add_viscous_forces(ref_, p.k_visc, x, v, f);
+  // The triangles' normals and areas once per cell and step, for every term that reads them;
+  // one scratch per thread, since one model serves the cells of every thread.
+  thread_local CellGeometry g;
+  const bool edges = p.k_s != 0.0 || p.k_slin != 0.0 || p.k_b != 0.0 || p.k_visc != 0.0;
+  const bool triangles = p.k_al != 0.0 || p.k_ag != 0.0 || p.k_v != 0.0;
+  if (triangles || p.k_b != 0.0) measure_cell(x, ref_.triangles, g);
+  if (edges) add_edge_forces(ref_, p, g, x, v, f);
+  if (triangles) add_triangle_forces(ref_, p, g, x, f);
 }
 
 double MembraneModel::energy(std::span<const Vec3> x) const {

@@ -36,12 +36,6 @@ struct GaussLegendre {
 
 }  // namespace
 
-double oif_kappa(double lambda) {
-  const double root = std::sqrt(lambda);
-  const double l3 = lambda * lambda * lambda;
-  return (root + 1.0 / (lambda * lambda * root)) / (lambda + 1.0 / l3);
-}
-
 double stretching_bond_energy(double length_um, double r0_um, double k_s, double k_slin) {
   static const GaussLegendre rule;
   const double dr = length_um - r0_um;
@@ -52,19 +46,6 @@ double stretching_bond_energy(double length_um, double r0_um, double k_s, double
     kappa_part += rule.w[i] * oif_kappa((r0_um + offset) / r0_um) * offset;
   }
   return 0.5 * k_slin * dr * dr + k_s * 0.5 * dr * kappa_part;
-}
-
-void add_stretching_forces(const MembraneReference& ref, double k_s, double k_slin,
-                           std::span<const Vec3> x, std::span<Vec3> f) {
-  for (std::size_t i = 0; i < ref.edges.size(); ++i) {
-    const EdgeWings& e = ref.edges[i];
-    const Vec3 bc = x[e.b] - x[e.c];
-    const double length = bc.norm();
-    const double r0 = ref.r0_um[i];
-    const Vec3 f_b = (-(k_slin + k_s * oif_kappa(length / r0)) * (length - r0) / length) * bc;
-    f[e.b] += f_b;
-    f[e.c] -= f_b;
-  }
 }
 
 double stretching_energy(const MembraneReference& ref, double k_s, double k_slin,

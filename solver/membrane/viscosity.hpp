@@ -4,14 +4,13 @@
 // a damper along each edge. It dissipates (sum f.v = -k_visc sum over edges of
 // (e_hat . (v_B - v_C))^2 <= 0),
 // conserves momentum and vanishes under rigid motion.
-#include <span>
-
-#include "solver/membrane/membrane_reference.hpp"
+#include "solver/core/vec.hpp"
 
 namespace cytosol {
 
-// k_visc in nN us/um; positions x (um), velocities v (um/us); adds to f (nN).
-void add_viscous_forces(const MembraneReference& ref, double k_visc, std::span<const Vec3> x,
-                        std::span<const Vec3> v, std::span<Vec3> f);
+// F_B (nN) of one edge with bc = x_B - x_C (um), k_visc in nN us/um, velocities in um/us.
+inline Vec3 viscous_force_on_b(const Vec3& bc, const Vec3& v_b, const Vec3& v_c, double k_visc) {
+  return (k_visc * bc.dot(v_c - v_b) / bc.squaredNorm()) * bc;
+}
 
 }  // namespace cytosol

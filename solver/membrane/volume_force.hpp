@@ -6,15 +6,16 @@
 // -grad of E_v = k_v (V - V0)^2 / (2 V0) (tested by finite differences).
 // Summed over a closed surface, sum A_T n_T = 0 and sum h_T x A_T n_T = 0:
 // no net force or torque.
-#include <span>
-
 #include "solver/membrane/membrane_reference.hpp"
 
 namespace cytosol {
 
-// k_v in nN/um^2; volume_um3 is the cell's current enclosed volume V.
-void add_volume_forces(const MembraneReference& ref, double k_v, double volume_um3,
-                       std::span<const Vec3> x, std::span<Vec3> f);
+// The force on each vertex of a triangle per unit of its twice-area outward normal
+// (A_T n_in = -(1/2) (x1 - x0) x (x2 - x0)), k_v in nN/um^2, V the cell's current volume;
+// the triangles' pass applies it (area_forces.hpp).
+inline double volume_force_per_normal(const MembraneReference& ref, double k_v, double volume_um3) {
+  return -k_v * (volume_um3 - ref.V0_um3) / ref.V0_um3 / 6.0;
+}
 
 // E_v = k_v (V - V0)^2 / (2 V0), nN um.
 double volume_energy(const MembraneReference& ref, double k_v, double volume_um3);
