@@ -16,7 +16,8 @@ namespace cytosol {
 // k_al in nN/um; adds to f (nN) in the chosen form (membrane_params.hpp): the oif form above,
 // the gradient form, F_i = -dE/dx_i with E = sum_T (k_al / 4)(A_T - A0_T)^2 / A0_T (along each
 // triangle's altitudes; on an equilateral triangle the oif force times A / A0), or hybrid,
-// oif on the triangles with A >= A0 and the gradient on the others.
+// oif on the triangles with A >= A0 and the gradient on the others. This term alone, measuring
+// the triangles itself; the membrane model runs it inside add_triangle_forces.
 void add_local_area_forces(const MembraneReference& ref, double k_al, LocalAreaForm form,
                            std::span<const Vec3> x, std::span<Vec3> f);
 // That E, nN um; the gradient form's energy.
