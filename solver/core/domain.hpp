@@ -22,7 +22,9 @@ struct Domain {
   // Position folded back into the box on the periodic axes.
   Vec3 fold(Vec3 x) const {
     for (int k = 0; k < 3; ++k)
-      if (periodic[k]) x[k] -= length_um[k] * std::floor(x[k] / length_um[k]);
+      // Inside the box floor(x / L) is 0 exactly (x / L < 1 rounds below 1): no division.
+      if (periodic[k] && !(x[k] >= 0.0 && x[k] < length_um[k]))
+        x[k] -= length_um[k] * std::floor(x[k] / length_um[k]);
     return x;
   }
   double volume_um3() const { return length_um.prod(); }

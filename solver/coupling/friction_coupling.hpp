@@ -44,11 +44,9 @@ class FrictionCoupling final : public Effect {
   LatticeUnits units_;
   Box box_;
   std::vector<Coupled> coupled_;
-  // Point sets of this size or more convert and apply forces on the threads.
-  static constexpr std::int64_t threaded_points = 4096;
-  std::vector<Vec3> x_lb_, u_lb_, f_lb_;  // scratch, reused every step
-  std::vector<double> gamma_;             // each point's friction in an implicit set
-  std::vector<PointStencils> stencils_;   // per coupled set
+  // Point sets of this size or more sum their node load on the threads.
+  static constexpr std::size_t threaded_points = 4096;
+  std::vector<PointStencils> stencils_;  // per coupled set
   NodeLoad load_;
 };
 

@@ -46,6 +46,18 @@ struct FluidParams {
   std::array<WallPlanes, 3> walls{};  // walls normal to x, y, z
 };
 
+// The point side of Fluid::exchange: the force each stencil's point spreads, given the
+// velocity interpolated there.
+class PointExchange {
+ public:
+  virtual ~PointExchange() = default;
+  // For entries begin .. begin + u.size() of `at` (slab order), u[j] the streamed
+  // velocity at entry begin + j: F[j], the force it spreads (lattice units). Called
+  // from the threads with disjoint entries.
+  virtual void forces(const PointStencils& at, std::size_t begin, std::span<const Vec3> u,
+                      std::span<Vec3> F) = 0;
+};
+
 class Fluid {
  public:
   virtual ~Fluid() = default;
@@ -81,6 +93,10 @@ class Fluid {
   // Spreads each force F (lattice units) onto its stencil's nodes with the same
   // weights, in an order that does not depend on the thread count.
   virtual void spread_force(const PointStencils& at, std::span<const Vec3> F) = 0;
+  // interpolate_velocity, then spread_force of the forces `rule` makes of the velocities,
+  // with the same result, in one pass: slab by slab, a few hundred entries at a time, so
+  // the stencils are read once and the velocities and forces never leave the cache.
+  virtual void exchange(const PointStencils& at, PointExchange& rule) = 0;
   // The same for points located just for this call.
   void interpolate_velocity(std::span<const Vec3> x, std::span<Vec3> u) const;
   void spread_force(std::span<const Vec3> x, std::span<const Vec3> F);

@@ -102,47 +102,76 @@ void require_same_size(std::size_t a, std::size_t b, const char* what) {
 }  // namespace
 
 template <class T>
+typename LbFluid<T>::VelocitySource LbFluid<T>::velocity_source(std::size_t points) const {
+  VelocitySource from;
+  // A node costs ~100 times less in the whole-lattice pass than on its own.
+  if (100 * std::int64_t(points) >= box_.nodes())
+    for (int a = 0; a < 3; ++a) from.field[a] = streamed_velocity_field(a);
+  return from;
+}
+
+template <class T>
+Vec3 LbFluid<T>::interpolate(const PointStencil& s, const VelocitySource& from) const {
+  Vec3 sum = Vec3::Zero();
+  s.for_each_corner([&](int x, int y, int z, double weight) {
+    if (from.field[0] != nullptr) {
+      const std::int64_t node = box_.node(x, y, z);
+      sum += weight * Vec3(from.field[0][node], from.field[1][node], from.field[2][node]);
+    } else {
+      sum += weight * streamed_velocity(x, y, z);
+    }
+  });
+  return sum;
+}
+
+template <class T>
+void LbFluid<T>::spread(const PointStencil& s, const Vec3& f) {
+  // Sizes and arrays in locals: the byte stores may alias the members, which the
+  // compiler would otherwise reload for each corner (box_.node's numbering).
+  const std::int64_t nx = box_.n()[0], ny = box_.n()[1];
+  T* const into[3] = {force(force_set_, 0), force(force_set_, 1), force(force_set_, 2)};
+  std::uint8_t* const forced = row_forced_[force_set_].data();
+  s.for_each_corner([&](int x, int y, int z, double weight) {
+    const std::int64_t row = y + ny * z, node = x + nx * row;
+    for (int a = 0; a < 3; ++a) into[a][node] += T(weight * f[a]);
+    forced[row] = 1;
+  });
+}
+
+template <class T>
 void LbFluid<T>::interpolate_velocity(const PointStencils& at, std::span<Vec3> u) const {
   require_same_size(at.size(), u.size(), "interpolate_velocity");
-  // A node costs ~100 times less in the whole-lattice pass than on its own.
-  const bool many_points = 100 * std::int64_t(at.size()) >= box_.nodes();
-  const double* field[3] = {nullptr, nullptr, nullptr};
-  if (many_points)
-    for (int a = 0; a < 3; ++a) field[a] = streamed_velocity_field(a);
-      // In slab order, which walks the lattice in memory order.
-#pragma omp parallel for schedule(static) if (many_points && threaded())
-  for (std::size_t k = 0; k < at.size(); ++k) {
-    Vec3 sum = Vec3::Zero();
-    at.stencil(k).for_each_corner([&](int x, int y, int z, double weight) {
-      if (many_points) {
-        const std::int64_t node = box_.node(x, y, z);
-        sum += weight * Vec3(field[0][node], field[1][node], field[2][node]);
-      } else {
-        sum += weight * streamed_velocity(x, y, z);
-      }
-    });
-    u[at.point(k)] = sum;
-  }
+  const VelocitySource from = velocity_source(at.size());
+  // In slab order, which walks the lattice in memory order.
+#pragma omp parallel for schedule(static) if (from.field[0] != nullptr && threaded())
+  for (std::size_t k = 0; k < at.size(); ++k) u[at.point(k)] = interpolate(at.stencil(k), from);
 }
 
 template <class T>
 void LbFluid<T>::spread_force(const PointStencils& at, std::span<const Vec3> F) {
   require_same_size(at.size(), F.size(), "spread_force");
   constexpr std::size_t prefetch_ahead = 16;
-  // Few points (a sphere's 304 nodes) spread faster than threads fork.
-  const bool threads = threaded() && at.size() >= 4096;
-  const int ny = box_.n()[1];
-  at.for_each_by_slab(threads, [&](std::size_t k, std::size_t end) {
+  at.for_each_by_slab(threaded_spread(at.size()), [&](std::size_t k, std::size_t end) {
     // F is in the caller's, often random, order: each point's 24 RMWs leave
     // too few in flight to hide a miss on it, so fetch it ahead (measured
     // 3x on a random suspension: bench_fluid BM_FluidPoints).
     if (k + prefetch_ahead < end) __builtin_prefetch(&F[at.point(k + prefetch_ahead)]);
-    const Vec3& f = F[at.point(k)];
-    at.stencil(k).for_each_corner([&](int x, int y, int z, double weight) {
-      const std::int64_t node = box_.node(x, y, z);
-      for (int a = 0; a < 3; ++a) force(force_set_, a)[node] += T(weight * f[a]);
-      row_forced_[force_set_][y + ny * z] = 1;
-    });
+    spread(at.stencil(k), F[at.point(k)]);
+  });
+}
+
+template <class T>
+void LbFluid<T>::exchange(const PointStencils& at, PointExchange& rule) {
+  const VelocitySource from = velocity_source(at.size());
+  constexpr std::size_t chunk = 256;  // a chunk's u and F: 12 kB, in L1
+  at.for_each_slab(threaded_spread(at.size()), [&](std::size_t begin, std::size_t end) {
+    Vec3 u[chunk], F[chunk];
+    for (std::size_t first = begin; first < end; first += chunk) {
+      const std::size_t n = std::min(chunk, end - first);
+      for (std::size_t j = 0; j < n; ++j) u[j] = interpolate(at.stencil(first + j), from);
+      rule.forces(at, first, std::span<const Vec3>(u, n), std::span<Vec3>(F, n));
+      for (std::size_t j = 0; j < n; ++j) spread(at.stencil(first + j), F[j]);
+    }
   });
 }
 

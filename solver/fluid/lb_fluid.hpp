@@ -52,6 +52,7 @@ class LbFluid final : public Fluid {
   using Fluid::spread_force;
   void interpolate_velocity(const PointStencils& at, std::span<Vec3> u) const override;
   void spread_force(const PointStencils& at, std::span<const Vec3> F) override;
+  void exchange(const PointStencils& at, PointExchange& rule) override;
 
   double total_mass() const override;
   Vec3 total_momentum() const override;
@@ -126,6 +127,16 @@ class LbFluid final : public Fluid {
   void row_moments(int row, bool odd, int sign, RowFields& out) const;
   // The same for every node, kept until the populations change (when many points ask).
   const double* streamed_velocity_field(int axis) const;
+  // Where `points` points read the streamed velocity: the whole field when they are
+  // many, else null (each node computed on its own).
+  struct VelocitySource {
+    const double* field[3] = {nullptr, nullptr, nullptr};
+  };
+  VelocitySource velocity_source(std::size_t points) const;
+  Vec3 interpolate(const PointStencil& s, const VelocitySource& from) const;
+  void spread(const PointStencil& s, const Vec3& f);
+  // Spreading on the threads: few points (a sphere's 304 nodes) spread faster than threads fork.
+  bool threaded_spread(std::size_t points) const { return threaded() && points >= 4096; }
   // What is wrong at a node, checked cheaply; described in words by describe().
   enum class Fault { none, population, density, mach };
   Fault fault(std::int64_t node, double rho, const Vec3& u) const;

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <random>
 
@@ -132,4 +133,29 @@ TEST(FrictionCoupling, TheImplicitExchangeOfASparseSetIsNearlyTheExplicitOne) {
   const auto& va = a.scene.world.points[0].v;
   const auto& vb = b.scene.world.points[0].v;
   for (std::size_t i = 0; i < va.size(); ++i) EXPECT_NEAR(vb[i].x(), va[i].x(), 0.05 * 0.01);
+}
+
+TEST(FrictionCoupling, ExchangesTheSameOnOneThreadAndOnTwo) {
+  // Enough points to locate, sort and exchange on the threads, against walls in z (an odd
+  // slab count wraps in x and y only): the points and the flow agree bit for bit.
+  for (bool implicit : {false, true}) {
+    std::vector<std::unique_ptr<CoupledBox>> runs;
+    const int threads = omp_get_max_threads();
+    for (int t : {1, 2}) {
+      omp_set_num_threads(t);
+      runs.push_back(std::make_unique<CoupledBox>(19, std::array<bool, 3>{false, false, true}, 8000,
+                                                  1.0, 4, implicit));
+      runs.back()->scene.run(5);
+    }
+    omp_set_num_threads(threads);
+    const PointSet &a = runs[0]->scene.world.points[0], &b = runs[1]->scene.world.points[0];
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.x[i], b.x[i]) << "implicit " << implicit << " point " << i;
+      ASSERT_EQ(a.v[i], b.v[i]) << "implicit " << implicit << " point " << i;
+    }
+    for (int k = 0; k < 19; ++k)
+      for (int j = 0; j < 19; ++j)
+        for (int i = 0; i < 19; ++i)
+          ASSERT_EQ(runs[0]->fluid->velocity(i, j, k), runs[1]->fluid->velocity(i, j, k));
+  }
 }

@@ -110,3 +110,51 @@ TEST(PointStencils, ThreadedSpreadIsDeterministicAndConservative) {
 }
 
 }  // namespace
+
+namespace {
+// A force from the interpolated velocity and the point's index, recording the velocity.
+struct Recording final : PointExchange {
+  std::vector<Vec3> u;
+  void forces(const PointStencils& at, std::size_t begin, std::span<const Vec3> u_at,
+              std::span<Vec3> F) override {
+    for (std::size_t j = 0; j < u_at.size(); ++j) {
+      const std::size_t i = at.point(begin + j);
+      u[i] = u_at[j];
+      F[j] = -0.1 * u_at[j] + 1e-6 * Vec3(double(i % 3), double(i % 5), double(i % 7));
+    }
+  }
+};
+}  // namespace
+
+// The one-pass exchange is interpolate_velocity, then spread_force of the forces made of
+// those velocities, bit for bit: for few points (each node's velocity on its own) and for
+// many (the whole field), on the threads.
+TEST(PointStencils, TheExchangeIsInterpolationThenSpread) {
+  FluidParams p;
+  p.n = {24, 20, 17};
+  p.walls[1].present = true;
+  for (std::size_t count : {std::size_t(30), std::size_t(20000)}) {
+    const std::vector<Vec3> x = random_points(p.n, count, 6);
+    auto fused = make_fluid(p), apart = make_fluid(p);
+    for (Fluid* f : {fused.get(), apart.get()}) {
+      f->set_body_force(Vec3(1e-5, 0.0, 2e-5));
+      f->step();
+    }
+    PointStencils at;
+    fused->locate(x, at);
+    Recording rule;
+    rule.u.resize(count);
+    fused->exchange(at, rule);
+    std::vector<Vec3> u(count), F(count);
+    apart->interpolate_velocity(at, u);
+    for (std::size_t i = 0; i < count; ++i)
+      F[i] = -0.1 * u[i] + 1e-6 * Vec3(double(i % 3), double(i % 5), double(i % 7));
+    apart->spread_force(at, F);
+    for (std::size_t i = 0; i < count; ++i) ASSERT_EQ(rule.u[i], u[i]) << count << " " << i;
+    fused->step(), apart->step();
+    for (int k = 0; k < p.n[2]; ++k)
+      for (int j = 0; j < p.n[1]; ++j)
+        for (int i = 0; i < p.n[0]; ++i)
+          ASSERT_EQ(fused->velocity(i, j, k), apart->velocity(i, j, k)) << count;
+  }
+}
