@@ -567,13 +567,17 @@ std::vector<json> resolve_points(const Case& c, const std::string& tier, const j
   return out;
 }
 
+double stated_tolerance(const Check& k, double reference) {
+  return k.abs.value_or(0.0) + k.rel.value_or(0.0) * std::abs(reference);
+}
+
 std::optional<std::pair<double, double>> static_window(const Check& k, const References& refs) {
   if (!k.order.empty()) return std::nullopt;
   double lo = -INFINITY, hi = INFINITY;
   if (k.bounds) lo = k.bounds->first, hi = k.bounds->second;
   if ((k.rel || k.abs) && !k.reference.empty() && refs.at(k.reference).contains("value")) {
     const double r = refs.at(k.reference)["value"].get<double>();
-    const double tol = k.abs.value_or(0.0) + k.rel.value_or(0.0) * std::abs(r);
+    const double tol = stated_tolerance(k, r);
     lo = std::max(lo, r - tol), hi = std::min(hi, r + tol);
   }
   if (!std::isfinite(lo) && !std::isfinite(hi)) return std::nullopt;

@@ -83,6 +83,10 @@ std::vector<json> resolve_points(const Case& c, const std::string& tier, const j
 // replaced it (the mass unit 1e-15 kg is a picogram).
 std::string unknown_parameter(const ProtocolSpec& p, const std::string& key);
 
+// The half-width of a check's window about `reference` as the case states it: abs + rel |reference|
+// (a rel_effect is stored as its abs); n_sigma's scatter is the run's to add.
+double stated_tolerance(const Check& k, double reference);
+
 // The values a check passes for, as far as the case alone fixes them (bounds, a reference with
 // rel or abs, their intersection; n_sigma may widen it in the run); none for an ordering or a
 // check on the scatter alone.

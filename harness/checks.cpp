@@ -73,7 +73,7 @@ CheckResult evaluate_one(const Case& c, const Check& k, const CheckResult& base,
     r.reference = ref;
     // The stated tolerance (the paper's last digit, the model's systematic) plus n_sigma
     // standard errors of the scatter; one seeding has no scatter to add.
-    double allowed = k.abs.value_or(0.0) + k.rel.value_or(0.0) * std::abs(ref);
+    double allowed = stated_tolerance(k, ref);
     bool known = k.rel || k.abs;
     if (k.n_sigma) {
       const std::string se = k.measure + "_stderr";

@@ -6,16 +6,7 @@
 namespace cytosol {
 
 AreaVolume area_and_volume(std::span<const Vec3> x, std::span<const Triangle> triangles) {
-  AreaVolume out{0.0, 0.0};
-  if (x.empty()) return out;
-  // Tetrahedra from a node of the surface rather than the origin: no
-  // cancellation for a cell far from the origin.
-  const Vec3& o = x.front();
-  for (const Triangle& t : triangles) {
-    out.area_um2 += triangle_area(x[t[0]], x[t[1]], x[t[2]]);
-    out.volume_um3 += signed_volume(x[t[0]] - o, x[t[1]] - o, x[t[2]] - o);
-  }
-  return out;
+  return area_and_volume(x, triangles, [](std::size_t, const Vec3&, double) {});
 }
 
 std::vector<double> triangle_areas(std::span<const Vec3> x, std::span<const Triangle> triangles) {

@@ -22,10 +22,4 @@ inline Vec3 triangle_area_gradient(const Vec3& a, const Vec3& b, const Vec3& c) 
   return 0.5 * twice_area_normal(a, b, c).normalized().cross(c - b);
 }
 
-// Signed volume of the tetrahedron (origin, a, b, c); summed over a closed
-// outward mesh it is the enclosed volume.
-inline double signed_volume(const Vec3& a, const Vec3& b, const Vec3& c) {
-  return a.dot(b.cross(c)) / 6.0;
-}
-
 }  // namespace cytosol
