@@ -1,6 +1,7 @@
 """What the report says: the blocks of each section, built from the result sets."""
 
 import math
+import re
 from collections import Counter
 from datetime import datetime, timezone
 from pathlib import Path
@@ -126,7 +127,12 @@ def _score_table(results, refs, variant):
     body = [[table] + [str(rows[table][k]) for k in SCORE_COLUMNS] for table in sorted(rows)]
     total = sum(rows.values(), Counter())
     body.append(["all"] + [str(total[k]) for k in SCORE_COLUMNS])
-    return Table(["paper"] + list(SCORE_COLUMNS), body, id="score" if variant is None else "")
+    return Table(["paper"] + list(SCORE_COLUMNS), body, id=score_id(variant))
+
+
+def score_id(variant):
+    """The score table's HTML id: 'score', or 'score-' and the variant in letters, digits and dashes."""
+    return "score" if variant is None else "score-" + re.sub(r"[^a-z0-9]+", "-", variant.lower()).strip("-")
 
 
 def score(results, refs):

@@ -217,6 +217,9 @@ class BiasTest(unittest.TestCase):
         self.assertEqual(content.score_rows(results, self.refs)["Table 5"], Counter({"reproduced": 1}))
         self.assertEqual(content.score_rows(results, self.refs, "c* 1.7 r_h")["Table 5"], Counter({"reproduced": 2}))
         self.assertEqual(content.variants(results, self.refs), ["c* 1.7 r_h"])
+        self.assertEqual(content.score_id("c* 1.7 r_h"), "score-c-1-7-r-h")
+        tables = [b for b in content.score(results, self.refs) if getattr(b, "id", "").startswith("score")]
+        self.assertEqual([t.id for t in tables], ["score", "score-c-1-7-r-h"])
 
     def test_every_row_high_is_a_bias_and_a_mixed_table_is_not(self):
         found = content.biases(self.plates([1.08, 1.1, 1.12, 1.15, 1.09, 1.11]), self.refs)
