@@ -1,9 +1,12 @@
 """Accuracy against cost: a sweep of resolution, time step, precision or collision that measures an error.
 
 For such a result: the error of every point against its wall time (log-log), the Pareto front (the
-points no cheaper point beats), and the cheapest setting within the case's tolerance.
+points no cheaper point beats), and the cheapest setting within the case's tolerance. A result that
+measures no error of its own (no exact answer: a cell's t_c) is judged against its most expensive
+setting: each point's relative deviation from the dearest point that differs from it only in the knobs.
 """
 
+import json
 import math
 import re
 from dataclasses import dataclass
@@ -15,6 +18,7 @@ from names import axis_label, number, seconds, settings, stem
 from results import points_frame, varying
 
 KNOB = re.compile(r"grid|dt|precision|collision|height|resolution|nodes")  # parameters that trade accuracy for cost
+FOLLOWS_KNOB = re.compile(r"steps|check_every|sample_every")  # step counts that are set with the time step
 ERROR_SUFFIXES = ("_error_rel", "_error")
 ERROR_FLOOR = 1e-16  # errors below this (an exact scheme) are drawn at it on the log axis
 MIN_POINTS = 3
@@ -29,6 +33,7 @@ class Study:
     frame: pd.DataFrame
     tolerance: float  # None when no check gives one
     tolerance_text: str
+    derived: bool = False  # the error is against the dearest setting, not the result's own
 
 
 def error_tolerance(result, error):
@@ -49,17 +54,46 @@ def error_tolerance(result, error):
     return None, "no check gives a tolerance"
 
 
+def deviation_from_dearest(result, frame, knobs):
+    """(frame with '<m>_error_rel', its name) for m the first measure a check compares with a reference:
+    each point's |m - m_ref| / |m_ref|, m_ref that of the point with the longest wall time among those
+    that differ from it only in the knobs and the step counts that follow them; None when no such
+    group has two points."""
+    measure = next((c["measure"] for c in result.checks
+                    if c.get("reference") is not None and c.get("measure") in frame), None)
+    if measure is None:
+        return None
+    same = [k for k in varying(result) if k not in knobs and not FOLLOWS_KNOB.search(k) and k in frame]
+    name = f"{measure}_error_rel"
+    frame = frame.assign(**{name: math.nan})
+    keys = (frame[same].apply(lambda row: json.dumps(list(row), default=str), axis=1) if same
+            else pd.Series(0, index=frame.index))
+    for _, g in frame.dropna(subset=[measure, "wall_s"]).groupby(keys):
+        ref = g.loc[g["wall_s"].idxmax(), measure]
+        if len(g) >= 2 and ref:
+            frame.loc[g.index, name] = (g[measure] - ref).abs() / abs(ref)
+    return (frame, name) if frame[name].notna().sum() >= 2 else None
+
+
 def study(result):
     """The Study of result, or None when its points do not trade accuracy for cost."""
     frame = points_frame(result)
     knobs = [k for k in varying(result) if KNOB.search(k)]
     errors = [c for c in frame.columns if str(c).endswith(ERROR_SUFFIXES)]
-    if not knobs or not errors or len(frame) < MIN_POINTS or frame["wall_s"].isna().all():
+    if not knobs or len(frame) < MIN_POINTS or frame["wall_s"].isna().all():
+        return None
+    derived = not errors and deviation_from_dearest(result, frame, knobs)
+    if derived:
+        frame, name = derived
+        errors = [name]
+    if not errors:
         return None
     tolerances = {e: error_tolerance(result, e) for e in errors}
     error = next((e for e in errors if tolerances[e][0] is not None), errors[0])
     frame = frame.dropna(subset=[error, "wall_s"])
-    return Study(result, error, knobs, frame, *tolerances[error])
+    if derived and len(frame) < MIN_POINTS:
+        return None
+    return Study(result, error, knobs, frame, *tolerances[error], derived=bool(derived))
 
 
 def pareto(s):
@@ -79,6 +113,12 @@ def cheapest_within(s):
 
 def sentence(s):
     """One sentence naming the cheapest setting within the tolerance."""
+    against = (" No exact answer: the error is each point's relative deviation from the dearest setting "
+               "that differs from it only in these knobs." if s.derived else "")
+    return _cheapest_sentence(s) + against
+
+
+def _cheapest_sentence(s):
     best = cheapest_within(s)
     if best is not None:
         n_ok = int((s.frame[s.error] <= s.tolerance).sum())

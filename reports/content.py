@@ -298,7 +298,9 @@ def result_section(result, refs, out_dir):
                for a in d.get("assumed", [])]
     out.append(Table(["parameter", "value", "why"], assumed) if assumed else Para("None.", "note"))
     out += [Heading("Cost", 3), cost_table(result)]
-    study = accuracy.study(result)
+    # A case that draws its own accuracy-cost figure (the Stokes sweep's) is not drawn twice into one file.
+    own = any(spec.name == "accuracy_cost" for spec in figures.REGISTRY.get(result.case, []))
+    study = None if own else accuracy.study(result)
     if study:
         png = f"{result.name}.accuracy_cost.png"
         plotting.save(out_dir / png, lambda fig: accuracy.plot(study, fig), accuracy.SIZE)

@@ -119,6 +119,33 @@ class ReportTest(support.RenderedEverything, unittest.TestCase):
         self.assertTrue(front["viscosity_error_rel"].is_monotonic_decreasing)
 
 
+class DerivedAccuracyTest(unittest.TestCase):
+    """A result without an error of its own is judged against its dearest setting, group by group."""
+
+    @staticmethod
+    def release(points):
+        pts = [synthetic.point({"phi": phi, "dt_us": dt, "precision": prec, "max_steps": steps},
+                               {"t_c_s": t_c}, wall_s=wall) for phi, dt, prec, steps, t_c, wall in points]
+        return Result(Path("release.json"), synthetic.result(
+            "rbc_release", "nightly", pts, [synthetic.check("t_c_s", 1.1e-3, 1e-3, rel=0.35, reference_name="x")]))
+
+    def test_each_point_against_the_dearest_of_its_group(self):
+        s = accuracy.study(self.release([(0.0, 0.05, "f64", 160000, 1.000e-3, 10.0),
+                                         (0.0, 0.05, "f32", 160000, 1.001e-3, 9.0),
+                                         (0.0, 0.2, "f64", 400000, 1.050e-3, 3.0),
+                                         (0.485, 0.05, "f64", 400000, 3.0e-3, 50.0)]))
+        self.assertTrue(s.derived)
+        self.assertEqual((s.error, s.knobs), ("t_c_s_error_rel", ["dt_us", "precision"]))
+        self.assertEqual(list(s.frame["point"]), [0, 1, 2])  # the phi 0.485 point has no cheaper sibling
+        self.assertEqual(list(s.frame["t_c_s_error_rel"].round(6)), [0.0, 0.001, 0.05])
+        self.assertIn("dearest setting", accuracy.sentence(s))
+
+    def test_no_group_of_three_is_no_study(self):
+        self.assertIsNone(accuracy.study(self.release([(0.0, 0.05, "f64", 160000, 1.0e-3, 10.0),
+                                                       (0.0, 0.2, "f64", 400000, 1.05e-3, 3.0),
+                                                       (0.485, 0.05, "f64", 400000, 3.0e-3, 50.0)])))
+
+
 class FigureTest(unittest.TestCase):
     def test_a_result_without_the_expected_shape_is_skipped_not_fatal(self):
         r = synthetic.rbc_release()
