@@ -55,7 +55,7 @@ def error_tolerance(result, error):
 
 
 def deviation_from_dearest(result, frame, knobs):
-    """(frame with '<m>_error_rel', its name) for m the first measure a check compares with a reference:
+    """(frame with '<stem of m>_error_rel', its name) for m the first measure a check compares with a reference:
     each point's |m - m_ref| / |m_ref|, m_ref that of the point with the longest wall time among those
     that differ from it only in the knobs and the step counts that follow them; None when no such
     group has two points."""
@@ -64,7 +64,7 @@ def deviation_from_dearest(result, frame, knobs):
     if measure is None:
         return None
     same = [k for k in varying(result) if k not in knobs and not FOLLOWS_KNOB.search(k) and k in frame]
-    name = f"{measure}_error_rel"
+    name = f"{stem(measure)}_error_rel"  # as error_tolerance reads it: the tightest check on the measure
     frame = frame.assign(**{name: math.nan})
     keys = (frame[same].apply(lambda row: json.dumps(list(row), default=str), axis=1) if same
             else pd.Series(0, index=frame.index))

@@ -135,9 +135,9 @@ class DerivedAccuracyTest(unittest.TestCase):
                                          (0.0, 0.2, "f64", 400000, 1.050e-3, 3.0),
                                          (0.485, 0.05, "f64", 400000, 3.0e-3, 50.0)]))
         self.assertTrue(s.derived)
-        self.assertEqual((s.error, s.knobs), ("t_c_s_error_rel", ["dt_us", "precision"]))
+        self.assertEqual((s.error, s.knobs, s.tolerance), ("t_c_error_rel", ["dt_us", "precision"], 0.35))
         self.assertEqual(list(s.frame["point"]), [0, 1, 2])  # the phi 0.485 point has no cheaper sibling
-        self.assertEqual(list(s.frame["t_c_s_error_rel"].round(6)), [0.0, 0.001, 0.05])
+        self.assertEqual(list(s.frame["t_c_error_rel"].round(6)), [0.0, 0.001, 0.05])
         self.assertIn("dearest setting", accuracy.sentence(s))
 
     def test_no_group_of_three_is_no_study(self):
