@@ -93,7 +93,9 @@ def biases(results, refs):
     dev = {}
     for table, c in _paper_checks(results, refs):
         m, ref = c.get("measured"), c.get("reference")
-        if is_number(m) and is_number(ref) and ref and m != ref and c.get("status") != "SKIP":
+        # Only a reference the check matches (a tolerance about it), not one that is a bound ("below twice").
+        matched = any(c.get(k) is not None for k in ("rel", "abs", "n_sigma"))
+        if matched and is_number(m) and is_number(ref) and ref and m != ref and c.get("status") != "SKIP":
             dev.setdefault(table, []).append(m / ref - 1)
     out = []
     for table, d in sorted(dev.items()):

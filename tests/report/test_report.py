@@ -254,3 +254,7 @@ class BiasTest(unittest.TestCase):
         self.assertAlmostEqual(found[0][4], 0.08)
         self.assertEqual(content.biases(self.plates([1.08, 0.9, 1.12, 0.95, 1.09, 1.11]), self.refs), [])
         self.assertEqual(content.biases(self.plates([1.08, 1.1, 1.12, 1.15]), self.refs), [])  # too few rows
+        bounded = self.plates([0.5, 0.55, 0.6, 0.52, 0.58, 0.54])
+        for c in bounded[0].data["checks"]:  # "below the reference": a bound, not a value to match
+            c.update(rel=None, bounds=[0.0, c["reference"]])
+        self.assertEqual(content.biases(bounded, self.refs), [])
