@@ -1,9 +1,8 @@
 // DP suspensions at phi = 0.5, r_h = 0.5 um (the drag experiment's, Section 5.2.2) in a
 // periodic cube sized for N: the pair forces alone (soft sphere + DPD, gamma 3), one whole
 // scene step, and relaxation iterations. Counter: particle-steps per second; the BigO fit
-// over N shows the cost is linear. Its peer is LAMMPS pair dpd at T = 0 and pair soft on the
-// same seeding (bench/peers/run; measured 2026-12-25, one thread, 1e5 particles: this step
-// 2.0e7 particle-steps/s, pair dpd 1.4e7, pair soft 1.7e7).
+// over N shows the cost is linear. Its peer, LAMMPS pair dpd at T = 0 and pair soft on the
+// same seeding, runs beside BM_SceneStep in bench/peers/run.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 

@@ -51,6 +51,7 @@ void report(benchmark::State& state, int arrays_moved) {
 }
 
 void BM_StreamCopy(benchmark::State& state) {
+  arrays();  // allocated and first touched outside the timing
   for (auto _ : state) {
     arrays().copy();
     benchmark::ClobberMemory();
@@ -59,6 +60,7 @@ void BM_StreamCopy(benchmark::State& state) {
 }
 
 void BM_StreamTriad(benchmark::State& state) {
+  arrays();  // allocated and first touched outside the timing
   for (auto _ : state) {
     arrays().triad(3.0);
     benchmark::ClobberMemory();
