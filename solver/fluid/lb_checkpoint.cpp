@@ -58,7 +58,7 @@ void LbFluid<T>::load(std::istream& in) {
   if (!in) throw std::runtime_error("fluid: the checkpoint is truncated");
   odd_next_ = odd;
   fields_initial_ = initial != 0;
-  streamed_field_valid_ = false;
+  forget_streamed_field();
   for (int row = 0; row < box_.rows(); ++row) {
     clear_force(force_set_, row);
     row_forced_[last_set()][row] = 1;  // cleared by the next sweep, whatever it holds

@@ -43,7 +43,7 @@ void LbFluid<T>::row_fields(int row, RowFields& out) const {
     }
     return;
   }
-  row_moments(row, !odd_next_, -1, out);  // the momentum j + F/2 goes in u
+  row_moments(row, !odd_next_, -1, out.rho.data(), u);  // the momentum j + F/2 goes in u
   const std::int64_t first = box_.row_start(row);
   for (int a = 0; a < 3; ++a) {
     const T* F = force(last_set(), a) + first;

@@ -57,14 +57,14 @@ void LbFluid<T>::initialise(double rho, const Vec3& u) {
     for (std::int64_t n = box_.row_start(row); n < box_.row_start(row + 1); ++n)
       set_equilibrium(n, rho, u);
   fields_initial_ = true;
-  streamed_field_valid_ = false;
+  forget_streamed_field();
 }
 
 template <class T>
 void LbFluid<T>::initialise_node(int i, int j, int k, double rho, const Vec3& u) {
   set_equilibrium(checked_node(i, j, k), rho, u);
   fields_initial_ = true;
-  streamed_field_valid_ = false;
+  forget_streamed_field();
 }
 
 template <class T>
@@ -102,24 +102,12 @@ void require_same_size(std::size_t a, std::size_t b, const char* what) {
 }  // namespace
 
 template <class T>
-typename LbFluid<T>::VelocitySource LbFluid<T>::velocity_source(std::size_t points) const {
-  VelocitySource from;
-  // A node costs ~100 times less in the whole-lattice pass than on its own.
-  if (100 * std::int64_t(points) >= box_.nodes())
-    for (int a = 0; a < 3; ++a) from.field[a] = streamed_velocity_field(a);
-  return from;
-}
-
-template <class T>
-Vec3 LbFluid<T>::interpolate(const PointStencil& s, const VelocitySource& from) const {
+Vec3 LbFluid<T>::interpolate(const PointStencil& s, const StreamedField& from) const {
+  if (!from.complete) require_streamed_rows(s);
   Vec3 sum = Vec3::Zero();
   s.for_each_corner([&](int x, int y, int z, double weight) {
-    if (from.field[0] != nullptr) {
-      const std::int64_t node = box_.node(x, y, z);
-      sum += weight * Vec3(from.field[0][node], from.field[1][node], from.field[2][node]);
-    } else {
-      sum += weight * streamed_velocity(x, y, z);
-    }
+    const std::int64_t node = box_.node(x, y, z);
+    sum += weight * Vec3(from.axis[0][node], from.axis[1][node], from.axis[2][node]);
   });
   return sum;
 }
@@ -141,10 +129,12 @@ void LbFluid<T>::spread(const PointStencil& s, const Vec3& f) {
 template <class T>
 void LbFluid<T>::interpolate_velocity(const PointStencils& at, std::span<Vec3> u) const {
   require_same_size(at.size(), u.size(), "interpolate_velocity");
-  const VelocitySource from = velocity_source(at.size());
-  // In slab order, which walks the lattice in memory order.
-#pragma omp parallel for schedule(static) if (from.field[0] != nullptr && threaded())
-  for (std::size_t k = 0; k < at.size(); ++k) u[at.point(k)] = interpolate(at.stencil(k), from);
+  const StreamedField from = streamed_field(at.size());
+  // By slab, so that points computing a row never share one; in slab order, which
+  // walks the lattice in memory order.
+  at.for_each_by_slab(threaded_spread(at.size()), [&](std::size_t k, std::size_t) {
+    u[at.point(k)] = interpolate(at.stencil(k), from);
+  });
 }
 
 template <class T>
@@ -162,7 +152,7 @@ void LbFluid<T>::spread_force(const PointStencils& at, std::span<const Vec3> F) 
 
 template <class T>
 void LbFluid<T>::exchange(const PointStencils& at, PointExchange& rule) {
-  const VelocitySource from = velocity_source(at.size());
+  const StreamedField from = streamed_field(at.size());
   constexpr std::size_t chunk = 256;  // a chunk's u and F: 12 kB, in L1
   at.for_each_slab(threaded_spread(at.size()), [&](std::size_t begin, std::size_t end) {
     Vec3 u[chunk], F[chunk];

@@ -108,9 +108,6 @@ class LbFluid final : public Fluid {
   double population_value(int q, std::int64_t node) const {
     return population(slot(q))[box_.site_of(node)];
   }
-  // Velocity j / rho of the populations the next sweep will collide at a node
-  // (streamed, before any force of the coming step): what the coupling reads.
-  Vec3 streamed_velocity(int x, int y, int z) const;
   // rho and u of the last collision (or of the initial condition) at a node, and
   // for the nodes of a whole row (lb_fields.cpp).
   struct NodeFields {
@@ -123,17 +120,31 @@ class LbFluid final : public Fluid {
     std::vector<double> rho, ux, uy, uz;
   };
   void row_fields(int row, RowFields& out) const;
-  // moments() for the nodes of a row: out.rho, and the momentum in out.ux, uy, uz.
-  void row_moments(int row, bool odd, int sign, RowFields& out) const;
-  // The same for every node, kept until the populations change (when many points ask).
-  const double* streamed_velocity_field(int axis) const;
-  // Where `points` points read the streamed velocity: the whole field when they are
-  // many, else null (each node computed on its own).
-  struct VelocitySource {
-    const double* field[3] = {nullptr, nullptr, nullptr};
+  // moments() for the nodes of a row: rho[x], and the momentum in j[0..2][x].
+  void row_moments(int row, bool odd, int sign, double* rho, double* const j[3]) const;
+  // The x-links of row (y, z) whose upstream node lies off the row's ends in an odd
+  // sweep (5 at each end, or all 10 of a row one node long): visit(x, q, slot, site,
+  // shift) with the location the link truly reads, wrapped or bounced.
+  template <class Visit>
+  void for_each_end_link(int y, int z, Visit&& visit) const;
+  // Velocity j / rho of the populations the next sweep will collide (streamed, before
+  // any force of the coming step): what the coupling reads. By axis, then node; a row
+  // is computed when a point's stencil first asks for it, and kept until the
+  // populations change, so a cell in a large box costs the rows it touches only.
+  struct StreamedField {
+    const double* axis[3];
+    bool complete;  // every row computed: the points need not ask
   };
-  VelocitySource velocity_source(std::size_t points) const;
-  Vec3 interpolate(const PointStencil& s, const VelocitySource& from) const;
+  // The field for `points` points (not on threads): a dense set (at least a quarter
+  // as many points as nodes, as a suspension's one per node) touches nearly every
+  // row, which one threaded pass computes; else rows are asked for as needed, which
+  // points whose stencils share no row (a colour's slabs, point_stencils.hpp) may do
+  // concurrently.
+  StreamedField streamed_field(std::size_t points) const;
+  void require_streamed_rows(const PointStencil& s) const;
+  void compute_streamed_row(int row) const;
+  void forget_streamed_field() const;
+  Vec3 interpolate(const PointStencil& s, const StreamedField& from) const;
   void spread(const PointStencil& s, const Vec3& f);
   // Spreading on the threads: few points (a sphere's 304 nodes) spread faster than threads fork.
   bool threaded_spread(std::size_t points) const { return threaded() && points >= 4096; }
@@ -155,8 +166,24 @@ class LbFluid final : public Fluid {
   // No step since initialise(): each node's populations sit in its own slots
   // (slot(q)) and no force has acted.
   bool fields_initial_ = true;
-  mutable std::vector<double> streamed_field_;  // by axis, then node
-  mutable bool streamed_field_valid_ = false;
+  mutable std::vector<double> streamed_field_;            // by axis, then node
+  mutable std::vector<std::uint8_t> streamed_row_ready_;  // by row: computed since the last sweep
 };
+
+template <class T>
+template <class Visit>
+void LbFluid<T>::for_each_end_link(int y, int z, Visit&& visit) const {
+  const int nx = box_.n()[0];
+  for (int x : {0, nx - 1}) {
+    for (int q = 0; q < d3q19::Q; ++q) {
+      const int from = x - d3q19::c[q][0];
+      if (from >= 0 && from < nx) continue;  // the row's run has this link right
+      const PullLink link = box_.pull(x, y, z, q);
+      visit(x, q, link.bounced ? q : d3q19::opposite(q),
+            link.bounced ? box_.site(x, y, z) : link.site, link.shift);
+    }
+    if (nx == 1) break;  // both ends are the same node
+  }
+}
 
 }  // namespace cytosol

@@ -55,28 +55,19 @@ NodeSpan<T> LbFluid<T>::row_span(int y, int z) {
 
 template <class T>
 void LbFluid<T>::sweep_row(int row) {
-  const int nx = box_.n()[0], y = row % box_.n()[1], z = row / box_.n()[1];
+  const int y = row % box_.n()[1], z = row / box_.n()[1];
   const NodeSpan<T> run = row_span(y, z);
   if (!odd_next_) {
     collide(run, rates_);
     clear_force(last_set(), row);
     return;
   }
-  // Only links whose upstream node lies off the row's ends: 5 at each end, or all
-  // 10 x-links of a row one node long.
+  // The end nodes' x-links that wrap or bounce: the ghost sites hold them for the run.
   std::array<EndLink<T>, 10> ends;
   int count = 0;
-  for (int x : {0, nx - 1}) {
-    for (int q = 0; q < d3q19::Q; ++q) {
-      const int from = x - d3q19::c[q][0];
-      if (from >= 0 && from < nx) continue;  // the run has this link right
-      const PullLink link = box_.pull(x, y, z, q);
-      T* actual = link.bounced ? population(q) + box_.site(x, y, z)
-                               : population(d3q19::opposite(q)) + link.site;
-      ends[count++] = {run.pop[q] + x, actual, T(link.shift) - run.shift[q]};
-    }
-    if (nx == 1) break;  // both ends are the same node
-  }
+  for_each_end_link(y, z, [&](int x, int q, int slot, std::int64_t site, double shift) {
+    ends[count++] = {run.pop[q] + x, population(slot) + site, T(shift) - run.shift[q]};
+  });
   for (int e = 0; e < count; ++e) *ends[e].run = *ends[e].actual + ends[e].shift;
   collide(run, rates_);
   for (int e = 0; e < count; ++e) *ends[e].actual = *ends[e].run + ends[e].shift;
@@ -101,7 +92,7 @@ void LbFluid<T>::step() {
   force_set_ = last_set();
   odd_next_ = !odd_next_;
   fields_initial_ = false;
-  streamed_field_valid_ = false;
+  forget_streamed_field();
 }
 
 template void LbFluid<double>::step();

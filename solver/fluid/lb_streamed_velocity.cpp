@@ -5,8 +5,8 @@
 // node (a point set of 0.5 points per node at gamma dt / m = 0.05 diverged in a
 // few hundred steps; reading the streamed populations, it decays at any
 // friction per node up to gamma dt / (rho agrid^3) = 1.5).
-// Computed at the nodes asked for when the points are few (a sphere in a large
-// box), or for the whole lattice in one pass when they are many (a suspension).
+// Computed row by row, for the rows the points' stencils touch (a cell in a large
+// box asks for few, a suspension for all), each row as one vector run.
 #include "solver/fluid/lb_fluid.hpp"
 
 namespace cytosol {
@@ -36,7 +36,7 @@ typename LbFluid<T>::Moments LbFluid<T>::moments(int x, int y, int z, bool odd, 
 }
 
 template <class T>
-void LbFluid<T>::row_moments(int row, bool odd, int sign, RowFields& out) const {
+void LbFluid<T>::row_moments(int row, bool odd, int sign, double* rho, double* const j[3]) const {
   const int nx = box_.n()[0], ny = box_.n()[1], y = row % ny, z = row / ny;
   const RunLinks links = run_links(y, z, odd);
   const T* pop[Q];
@@ -45,67 +45,92 @@ void LbFluid<T>::row_moments(int row, bool odd, int sign, RowFields& out) const 
     pop[q] = population(links.slot[q]) + links.site[q];
     shift[q] = T(sign * links.shift[q]);
   }
-  double *rho = out.rho.data(), *jx = out.ux.data(), *jy = out.uy.data(), *jz = out.uz.data();
-  // The interior of the row in one vector loop; the end nodes' x-links wrap or bounce.
-#pragma omp simd
-  for (int x = 1; x < nx - 1; ++x) {
-    double r = 1.0, j[3] = {0.0, 0.0, 0.0};
+  // Node x from the values at[q][i] (its locations, offset by i).
+  const auto node = [&](int x, const T* const* at, const T* term, int i) {
+    double r = 1.0, m[3] = {0.0, 0.0, 0.0};
 #pragma GCC unroll 19
     for (int q = 0; q < Q; ++q) {
-      const double f = pop[q][x] + shift[q];
+      const double f = at[q][i] + term[q];
       r += f;
 #pragma GCC unroll 3
-      for (int a = 0; a < 3; ++a) j[a] += (sign * c[q][a]) * f;
+      for (int a = 0; a < 3; ++a) m[a] += (sign * c[q][a]) * f;
     }
-    rho[x] = r, jx[x] = j[0], jy[x] = j[1], jz[x] = j[2];
-  }
-  for (int x : {0, nx - 1}) {
-    const Moments m = moments(x, y, z, odd, sign);
-    rho[x] = m.rho, jx[x] = m.j[0], jy[x] = m.j[1], jz[x] = m.j[2];
-  }
+    rho[x] = r, j[0][x] = m[0], j[1][x] = m[1], j[2][x] = m[2];
+  };
+  // The interior of the row in one vector loop.
+#pragma omp simd
+  for (int x = 1; x < nx - 1; ++x) node(x, pop, shift, x);
+  // The end nodes read the run's locations too, but for the x-links that wrap or
+  // bounce in an odd sweep (even sweeps read every node's own slots).
+  const T* end_pop[2][Q];
+  T end_shift[2][Q];
+  for (int e = 0; e < 2; ++e)
+    for (int q = 0; q < Q; ++q) end_pop[e][q] = pop[q] + e * (nx - 1), end_shift[e][q] = shift[q];
+  if (odd)
+    for_each_end_link(y, z, [&](int x, int q, int slot, std::int64_t site, double term) {
+      const int e = x == 0 ? 0 : 1;
+      end_pop[e][q] = population(slot) + site;
+      end_shift[e][q] = T(sign * term);
+    });
+  node(0, end_pop[0], end_shift[0], 0);
+  if (nx > 1) node(nx - 1, end_pop[1], end_shift[1], 0);
 }
 
 template <class T>
-Vec3 LbFluid<T>::streamed_velocity(int x, int y, int z) const {
-  const Moments m = moments(x, y, z, odd_next_, +1);
-  return m.j / m.rho;
-}
-
-template <class T>
-const double* LbFluid<T>::streamed_velocity_field(int axis) const {
+typename LbFluid<T>::StreamedField LbFluid<T>::streamed_field(std::size_t points) const {
   const std::int64_t nodes = box_.nodes();
-  if (!streamed_field_valid_) {
+  if (streamed_field_.empty()) {
     streamed_field_.resize(3 * nodes);
-    double* const out = streamed_field_.data();
-    const int nx = box_.n()[0];
-#pragma omp parallel if (threaded())
-    {
-      RowFields m(nx);
-#pragma omp for schedule(static)
-      for (int row = 0; row < box_.rows(); ++row) {
-        row_moments(row, odd_next_, +1, m);
-        const std::int64_t first = box_.row_start(row);
-        for (int x = 0; x < nx; ++x) {
-          out[first + x] = m.ux[x] / m.rho[x];
-          out[nodes + first + x] = m.uy[x] / m.rho[x];
-          out[2 * nodes + first + x] = m.uz[x] / m.rho[x];
-        }
-      }
-    }
-    streamed_field_valid_ = true;
+    streamed_row_ready_.assign(box_.rows(), 0);
   }
-  return streamed_field_.data() + axis * nodes;
+  const bool complete = 4 * std::int64_t(points) >= nodes;
+  if (complete) {
+#pragma omp parallel for schedule(static) if (threaded())
+    for (int row = 0; row < box_.rows(); ++row)
+      if (streamed_row_ready_[row] == 0) compute_streamed_row(row);
+  }
+  const double* field = streamed_field_.data();
+  return {{field, field + nodes, field + 2 * nodes}, complete};
 }
 
-template const double* LbFluid<double>::streamed_velocity_field(int) const;
-template const double* LbFluid<float>::streamed_velocity_field(int) const;
-template Vec3 LbFluid<double>::streamed_velocity(int, int, int) const;
+template <class T>
+void LbFluid<T>::compute_streamed_row(int row) const {
+  const int nx = box_.n()[0];
+  thread_local std::vector<double> rho;
+  rho.resize(nx);
+  const std::int64_t first = box_.row_start(row), nodes = box_.nodes();
+  double* const u[3] = {streamed_field_.data() + first, streamed_field_.data() + nodes + first,
+                        streamed_field_.data() + 2 * nodes + first};
+  row_moments(row, odd_next_, +1, rho.data(), u);
+  for (int a = 0; a < 3; ++a)
+    for (int x = 0; x < nx; ++x) u[a][x] /= rho[x];
+  streamed_row_ready_[row] = 1;
+}
+
+template <class T>
+void LbFluid<T>::require_streamed_rows(const PointStencil& s) const {
+  const int ny = box_.n()[1];
+  for (int z : {s.axis[2].lo, s.axis[2].hi})
+    for (int y : {s.axis[1].lo, s.axis[1].hi})
+      if (streamed_row_ready_[y + ny * z] == 0) compute_streamed_row(y + ny * z);
+}
+
+template <class T>
+void LbFluid<T>::forget_streamed_field() const {
+  std::fill(streamed_row_ready_.begin(), streamed_row_ready_.end(), 0);
+}
+
 template LbFluid<double>::Linked LbFluid<double>::linked(int, int, int, int, bool) const;
 template LbFluid<float>::Linked LbFluid<float>::linked(int, int, int, int, bool) const;
 template LbFluid<double>::Moments LbFluid<double>::moments(int, int, int, bool, int) const;
 template LbFluid<float>::Moments LbFluid<float>::moments(int, int, int, bool, int) const;
-template void LbFluid<double>::row_moments(int, bool, int, RowFields&) const;
-template void LbFluid<float>::row_moments(int, bool, int, RowFields&) const;
-template Vec3 LbFluid<float>::streamed_velocity(int, int, int) const;
+template void LbFluid<double>::row_moments(int, bool, int, double*, double* const[3]) const;
+template void LbFluid<float>::row_moments(int, bool, int, double*, double* const[3]) const;
+template LbFluid<double>::StreamedField LbFluid<double>::streamed_field(std::size_t) const;
+template LbFluid<float>::StreamedField LbFluid<float>::streamed_field(std::size_t) const;
+template void LbFluid<double>::require_streamed_rows(const PointStencil&) const;
+template void LbFluid<float>::require_streamed_rows(const PointStencil&) const;
+template void LbFluid<double>::forget_streamed_field() const;
+template void LbFluid<float>::forget_streamed_field() const;
 
 }  // namespace cytosol

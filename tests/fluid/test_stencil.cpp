@@ -107,29 +107,48 @@ TEST(Interpolation, ReadsTheStreamedVelocityWithoutTheHalfForce) {
   }
 }
 
-// Few points read the streamed velocity node by node, many read it from one
-// pass over the lattice: both must agree, at either sweep parity.
-TEST(Interpolation, FewAndManyPointsReadTheSameVelocity) {
-  FluidParams p = walled_box();
-  p.walls[2].u_high = {0.01, 0.0, 0.0};
-  auto fluid = make_fluid(p);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> d(-1.0, 1.0);
-  for (int k = 0; k < p.n[2]; ++k)
-    for (int j = 0; j < p.n[1]; ++j)
-      for (int i = 0; i < p.n[0]; ++i)
-        fluid->initialise_node(i, j, k, 1.0 + 0.02 * d(rng), Vec3(d(rng), d(rng), d(rng)) * 0.02);
-  const std::vector<Vec3> points = {Vec3(0.1, 0.2, 0.3), Vec3(5.9, 4.8, 6.9), Vec3(3.3, 2.2, 3.6)};
-  for (int s = 0; s < 2; ++s) {
-    fluid->step();
-    std::vector<Vec3> many(points), u_many(points.size() * 20);
-    for (int r = 0; r < 19; ++r) many.insert(many.end(), points.begin(), points.end());
-    fluid->interpolate_velocity(many, u_many);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      Vec3 u_one[1];
-      fluid->interpolate_velocity(std::span(&points[i], 1), u_one);
-      EXPECT_LT((u_one[0] - u_many[i]).norm(), 1e-17) << s << " " << i;
-      EXPECT_GT(u_one[0].norm(), 1e-4);
+// Without a force a collision keeps each node's density and momentum, so the
+// streamed velocity the coupling reads before a step is the velocity of that
+// step's collision (velocity(), through the scalar links of lb_fields.cpp): at
+// every node, the row ends among them, at either sweep parity, with the row ends'
+// x-links wrapping or bouncing off a moving wall; read by all nodes at once (the
+// whole field) and node by node (the rows asked for).
+TEST(Interpolation, ReadsTheVelocityTheNextCollisionStartsFrom) {
+  FluidParams wrapped = walled_box(), bounced = walled_box();
+  wrapped.walls[2].u_high = {0.01, 0.0, 0.0};
+  bounced.walls[2].present = false;
+  bounced.walls[0].present = true;
+  bounced.walls[0].u_low = {0.0, 0.01, -0.01};
+  for (const FluidParams& p : {wrapped, bounced}) {
+    auto whole = make_fluid(p), one_by_one = make_fluid(p);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> d(-1.0, 1.0);
+    std::vector<Vec3> centres;
+    for (int k = 0; k < p.n[2]; ++k)
+      for (int j = 0; j < p.n[1]; ++j)
+        for (int i = 0; i < p.n[0]; ++i) {
+          const double rho = 1.0 + 0.02 * d(rng);
+          const Vec3 u = Vec3(d(rng), d(rng), d(rng)) * 0.02;
+          whole->initialise_node(i, j, k, rho, u);
+          one_by_one->initialise_node(i, j, k, rho, u);
+          centres.emplace_back(i + 0.5, j + 0.5, k + 0.5);
+        }
+    std::vector<Vec3> u(centres.size()), u_one(centres.size());
+    for (int s = 0; s < 2; ++s) {
+      whole->step();
+      one_by_one->step();
+      whole->interpolate_velocity(centres, u);
+      for (std::size_t n = 0; n < centres.size(); ++n)
+        one_by_one->interpolate_velocity(std::span(&centres[n], 1), std::span(&u_one[n], 1));
+      whole->step();
+      for (std::size_t n = 0; n < centres.size(); ++n) {
+        const Vec3 collided =
+            whole->velocity(int(centres[n][0]), int(centres[n][1]), int(centres[n][2]));
+        EXPECT_LT((u[n] - collided).norm(), 1e-16) << s << " " << centres[n].transpose();
+        EXPECT_EQ(u_one[n], u[n]) << s << " " << centres[n].transpose();
+        EXPECT_GT(u[n].norm(), 1e-4);
+      }
+      one_by_one->step();
     }
   }
 }
