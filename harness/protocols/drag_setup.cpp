@@ -90,13 +90,13 @@ std::vector<Vec3> seed_around_sphere(const Domain& box, const PointSet& sphere,
   for (const Vec3& s : particles::seed_uniform(box, drawn, std::uint64_t(p.integer("seed"))))
     if ((s - centre).norm() > R + c_star) x.push_back(s);
 
-  confinement::NodeGrid grid;
-  grid.build(sphere.x, c_star);
+  confinement::ContactList near;
   const particles::SoftSphere force = outer.force();
   particles::RelaxParams relax = particles::paper_relaxation(r_h);
   relax.max_iterations = p.integer("relax_max_iterations");
   relax.extra_forces = [&](std::span<const Vec3> xs, std::span<Vec3> f) {
-    confinement::add_node_repulsion(force, grid, sphere.x, box, xs, f, {}, 0.0);
+    near.update(sphere.x, box, xs, c_star);
+    confinement::add_node_repulsion(force, near, sphere.x, box, xs, f, {}, 0.0);
   };
   relaxed = particles::relax(box, x, relax);
   return x;

@@ -110,7 +110,7 @@ CellSeeding seed_in_cell(const Mesh& mesh, double phi, const CellSeedParams& par
   const std::size_t n = particles::particle_count(phi, area_and_volume(cell).volume_um3, r_h);
   const InsideTest inside(cell.nodes, cell.triangles);
   const double c_star = params.membrane.c_star_um;
-  NodeGrid grid;  // the membrane is held: one grid for the whole relaxation
+  NodeGrid grid;  // the membrane is held: one grid for all seeds
   grid.build(cell.nodes, c_star);
   // Seeds inside the mesh and beyond c* of every node, where F* is zero. Node-based F* pushes
   // a DP within about 0.02 um inside a facet outwards (the facet's far neighbours lie deeper
@@ -136,8 +136,10 @@ CellSeeding seed_in_cell(const Mesh& mesh, double phi, const CellSeedParams& par
   const particles::SoftSphere force = params.membrane.force();
   particles::RelaxParams relax = params.relax;
   relax.wall.reset();
+  ContactList near;
   relax.extra_forces = [&](std::span<const Vec3> x, std::span<Vec3> f) {
-    add_node_repulsion(force, grid, cell.nodes, out.seeding.box, x, f, {}, 0.0);
+    near.update(cell.nodes, out.seeding.box, x, c_star);
+    add_node_repulsion(force, near, cell.nodes, out.seeding.box, x, f, {}, 0.0);
   };
   out.relax = particles::relax(out.seeding.box, out.seeding.x, relax);
   out.leaks = count_outside(cell.nodes, cell.triangles, out.seeding.x);

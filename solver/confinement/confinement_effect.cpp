@@ -63,23 +63,23 @@ void ConfinementEffect::add_forces(World& world) {
   (void)sets(world);
   PointSet& dps = world.points[dp_set_];
   PointSet& cells = world.points[cell_set_];
-  grids_.resize(cells_);
+  near_.resize(cells_);
   std::vector<Contacts> per_cell(cells_);
   const double close_um = params_.close_fraction * params_.c_star_um;
 #pragma omp parallel for schedule(static) if (params_.side == Side::inner && cells_ > 1)
   for (int c = 0; c < cells_; ++c) {
     const auto [first, count] = dp_range(c, dps.size());
     const std::span<const Vec3> nodes = cell_nodes(cells, c);
-    grids_[c].build(nodes, params_.reach_um());
-    per_cell[c] = add_node_repulsion(
-        force_, grids_[c], nodes, world.domain, std::span<const Vec3>(dps.x).subspan(first, count),
-        std::span<Vec3>(dps.f).subspan(first, count),
-        std::span<Vec3>(cells.f).subspan(c * nodes_, nodes_), close_um);
+    const std::span<const Vec3> contents = std::span<const Vec3>(dps.x).subspan(first, count);
+    near_[c].update(nodes, world.domain, contents, params_.reach_um());
+    per_cell[c] =
+        add_node_repulsion(force_, near_[c], nodes, world.domain, contents,
+                           std::span<Vec3>(dps.f).subspan(first, count),
+                           std::span<Vec3>(cells.f).subspan(c * nodes_, nodes_), close_um);
     if (dissipation_.active())
-      add_node_dissipation(dissipation_, grids_[c], nodes,
+      add_node_dissipation(dissipation_, near_[c], nodes,
                            std::span<const Vec3>(cells.v).subspan(c * nodes_, nodes_), world.domain,
-                           std::span<const Vec3>(dps.x).subspan(first, count),
-                           std::span<const Vec3>(dps.v).subspan(first, count),
+                           contents, std::span<const Vec3>(dps.v).subspan(first, count),
                            std::span<Vec3>(dps.f).subspan(first, count),
                            std::span<Vec3>(cells.f).subspan(c * nodes_, nodes_));
   }

@@ -71,7 +71,7 @@ class ConfinementEffect final : public Effect {
   ConfinementParams params_;
   particles::SoftSphere force_;
   particles::DpdDissipative dissipation_;
-  std::vector<NodeGrid> grids_;  // per cell, rebuilt by every add_forces
+  std::vector<ContactList> near_;  // per cell: its DP-node pairs, listed anew as they move
   Contacts contacts_;
   double rest_hole_um_ = 0.0;  // the relaxed mesh's largest covering radius
 };

@@ -7,15 +7,15 @@
 // beyond the paper (off unless asked for: ConfinementParams::gamma_dpd).
 #include <span>
 
-#include "solver/confinement/node_grid.hpp"
+#include "solver/confinement/contact_list.hpp"
 #include "solver/core/domain.hpp"
 #include "solver/particles/dpd.hpp"
 
 namespace cytosol::confinement {
 
 // Adds F(x_dp - x_node, v_dp - v_node) to f_dp and its reaction to f_nodes, for every DP-node
-// pair closer than dpd's cutoff; `grid` bins the nodes at that cutoff or more.
-void add_node_dissipation(const particles::DpdDissipative& dpd, const NodeGrid& grid,
+// pair closer than dpd's cutoff; `near` lists the pairs at that cutoff or more.
+void add_node_dissipation(const particles::DpdDissipative& dpd, const ContactList& near,
                           std::span<const Vec3> nodes_x, std::span<const Vec3> nodes_v,
                           const Domain& domain, std::span<const Vec3> dps_x,
                           std::span<const Vec3> dps_v, std::span<Vec3> f_dp,

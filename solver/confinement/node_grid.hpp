@@ -20,17 +20,23 @@ class NodeGrid {
   void build(std::span<const Vec3> nodes, double cutoff_um);
 
   const Eigen::AlignedBox3d& box() const { return box_; }
-  // Calls f(j) for each node j in the cells around p: a superset of the nodes within the
-  // cutoff, none when p lies more than one cell outside the box. Nodes in ascending order
-  // within a cell, cells in a fixed order: the same calls for the same input.
+  // The rings of cells around a point that hold every node within radius_um of it.
+  int rings(double radius_um) const {
+    return std::max(1, static_cast<int>(std::ceil(radius_um * inv_cell_)));
+  }
+  // Calls f(j) for each node j in the cells up to `ring` cells around p (one ring: a
+  // superset of the nodes within the cutoff), none when p lies more than `ring` cells
+  // outside the box. Nodes in ascending order within a cell, cells in (z, y, x) order: the
+  // same calls for the same input, and the nodes of the inner rings in the same order
+  // whatever the ring.
   template <class F>
-  void for_each_candidate(const Vec3& p, F&& f) const {
+  void for_each_candidate(const Vec3& p, F&& f, int ring = 1) const {
     std::array<int, 3> lo{}, hi{};
     for (int k = 0; k < 3; ++k) {
       const double t = std::floor((p[k] - box_.min()[k]) * inv_cell_);
-      if (!(t >= -1.0 && t <= n_[k])) return;  // also NaN
-      lo[k] = std::max(0, static_cast<int>(t) - 1);
-      hi[k] = std::min(n_[k] - 1, static_cast<int>(t) + 1);
+      if (!(t >= -ring && t <= n_[k] - 1 + ring)) return;  // also NaN
+      lo[k] = std::max(0, static_cast<int>(t) - ring);
+      hi[k] = std::min(n_[k] - 1, static_cast<int>(t) + ring);
     }
     for (int c = lo[2]; c <= hi[2]; ++c)
       for (int b = lo[1]; b <= hi[1]; ++b) {

@@ -2,7 +2,7 @@
 // F*_soft between DPs and the nodes of one membrane, node by node as ESPResSo applies its
 // soft sphere between a DP and each membrane node (a particle-particle pair): the DP gets
 // F*(d) r_hat and the node -F*(d) r_hat, the same computed value, so momentum is conserved
-// to round-off. Linear in the DPs: a NodeGrid finds the nodes within c*.
+// to round-off. Linear in the DPs: a ContactList holds the nodes within c* of each.
 //
 // DPs are taken in their periodic image nearest the cell (Domain::separation from the centre
 // of the cell's node box): cells are unwrapped, DPs may sit in any image.
@@ -18,6 +18,7 @@
 #include <limits>
 #include <span>
 
+#include "solver/confinement/contact_list.hpp"
 #include "solver/confinement/node_grid.hpp"
 #include "solver/core/domain.hpp"
 #include "solver/particles/soft_sphere.hpp"
@@ -29,7 +30,8 @@ inline Vec3 nearest_image(const Domain& domain, const Vec3& p, const Vec3& centr
   return centre + domain.separation(p, centre);
 }
 
-// Calls f(i, j, r, d2) for every DP i and node j with d2 = |r|^2 < c*^2, r = x_i - x_j.
+// Calls f(i, j, r, d2) for every DP i and node j with d2 = |r|^2 < c*^2, r = x_i - x_j; a
+// c* wider than the grid's cells searches more rings (in the same order).
 template <class F>
 void for_each_contact(const NodeGrid& grid, std::span<const Vec3> nodes, const Domain& domain,
                       std::span<const Vec3> dps, double c_star_um, F&& f) {
@@ -37,14 +39,18 @@ void for_each_contact(const NodeGrid& grid, std::span<const Vec3> nodes, const D
   const Eigen::AlignedBox3d reach(grid.box().min().array() - c_star_um,
                                   grid.box().max().array() + c_star_um);
   const double c2 = c_star_um * c_star_um;
+  const int rings = grid.rings(c_star_um);
   for (std::size_t i = 0; i < dps.size(); ++i) {
     const Vec3 p = nearest_image(domain, dps[i], centre);
     if (!reach.contains(p)) continue;
-    grid.for_each_candidate(p, [&](std::uint32_t j) {
-      const Vec3 r = p - nodes[j];
-      const double d2 = r.squaredNorm();
-      if (d2 < c2) f(i, j, r, d2);
-    });
+    grid.for_each_candidate(
+        p,
+        [&](std::uint32_t j) {
+          const Vec3 r = p - nodes[j];
+          const double d2 = r.squaredNorm();
+          if (d2 < c2) f(i, j, r, d2);
+        },
+        rings);
   }
 }
 
@@ -59,7 +65,7 @@ struct Contacts {
 // Adds F* to f_dp and the reaction to f_nodes (empty: the nodes are held, no reaction kept).
 // A DP closer than 1e-6 c* to a node feels the force at that distance, and one exactly on
 // it along +x (as pair_sum.hpp does for two DPs): finite, in a fixed direction.
-Contacts add_node_repulsion(const particles::SoftSphere& force, const NodeGrid& grid,
+Contacts add_node_repulsion(const particles::SoftSphere& force, const ContactList& near,
                             std::span<const Vec3> nodes, const Domain& domain,
                             std::span<const Vec3> dps, std::span<Vec3> f_dp,
                             std::span<Vec3> f_nodes, double close_um);

@@ -24,9 +24,9 @@ struct Pair {
   void apply(double gamma, double c_star) {
     const particles::DpdDissipative dpd(
         {.gamma_par = gamma, .gamma_perp = gamma, .cutoff_um = c_star});
-    NodeGrid grid;
-    grid.build(node_x, c_star);
-    add_node_dissipation(dpd, grid, node_x, node_v, kOpen, dp_x, dp_v, f_dp, f_node);
+    ContactList near;
+    near.update(node_x, kOpen, dp_x, c_star);
+    add_node_dissipation(dpd, near, node_x, node_v, kOpen, dp_x, dp_v, f_dp, f_node);
   }
 };
 

@@ -24,12 +24,12 @@ struct Forces {
 
 Forces forces(const ConfinementParams& p, std::span<const Vec3> dps, std::span<const Vec3> nodes,
               const Domain& domain = kOpen) {
-  NodeGrid grid;
-  grid.build(nodes, p.c_star_um);
+  ContactList near;
+  near.update(nodes, domain, dps, p.c_star_um);
   Forces out{std::vector<Vec3>(dps.size(), Vec3::Zero()),
              std::vector<Vec3>(nodes.size(), Vec3::Zero()),
              {}};
-  out.contacts = add_node_repulsion(p.force(), grid, nodes, domain, dps, out.dp, out.node,
+  out.contacts = add_node_repulsion(p.force(), near, nodes, domain, dps, out.dp, out.node,
                                     p.close_fraction * p.c_star_um);
   return out;
 }
@@ -153,10 +153,10 @@ TEST_F(NearMembrane, TakesTheDpsInTheirNearestPeriodicImage) {
 TEST(NodeRepulsion, HeldNodesTakeNoReaction) {
   const std::vector<Vec3> node{Vec3::Zero()};
   const std::vector<Vec3> dp{Vec3(0.2, 0.0, 0.0)};
-  NodeGrid grid;
-  grid.build(node, 0.4);
+  ContactList near;
+  near.update(node, kOpen, dp, 0.4);
   std::vector<Vec3> f(1, Vec3::Zero());
-  add_node_repulsion(kInner.force(), grid, node, kOpen, dp, f, {}, 0.0);
+  add_node_repulsion(kInner.force(), near, node, kOpen, dp, f, {}, 0.0);
   EXPECT_GT(f[0].x(), 0.0);
 }
 
