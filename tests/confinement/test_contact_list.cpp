@@ -25,10 +25,9 @@ constexpr double kReach = 0.5;
 
 Pairs listed(const ContactList& near, std::span<const Vec3> nodes, std::span<const Vec3> dps) {
   Pairs out;
-  near.for_each_contact(nodes, kBox, dps, kReach,
-                        [&](std::size_t i, std::uint32_t j, const Vec3&, double) {
-                          out.emplace_back(i, j);
-                        });
+  near.for_each_contact(
+      nodes, kBox, dps, kReach,
+      [&](std::size_t i, std::uint32_t j, const Vec3&, double) { out.emplace_back(i, j); });
   return out;
 }
 
@@ -60,14 +59,14 @@ TEST(ContactList, HoldsEveryPairWithinTheReachUntilThePointsPassTheSkin) {
   NodeGrid grid;
   grid.build(nodes, kReach);
   Pairs searched;
-  for_each_contact(grid, nodes, kBox, dps, kReach,
-                   [&](std::size_t i, std::uint32_t j, const Vec3&, double) {
-                     searched.emplace_back(i, j);
-                   });
+  for_each_contact(
+      grid, nodes, kBox, dps, kReach,
+      [&](std::size_t i, std::uint32_t j, const Vec3&, double) { searched.emplace_back(i, j); });
   EXPECT_EQ(listed(near, nodes, dps), searched);
   std::mt19937 rng(5);
   const double skin = ContactList::skin_fraction * kReach;
-  for (int k = 0; k < 4; ++k) {  // a point moves 0.02 um a step, a pair 0.04: the skin (0.1) holds two
+  // A point moves 0.02 um a step, a pair 0.04: the skin (0.1) holds two steps.
+  for (int k = 0; k < 4; ++k) {
     jiggle(dps, 0.2 * skin, rng);
     jiggle(nodes, 0.2 * skin, rng);
     near.update(nodes, kBox, dps, kReach);
