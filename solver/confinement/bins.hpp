@@ -16,6 +16,13 @@ inline Eigen::AlignedBox3d node_box(std::span<const Vec3> nodes) {
   return box;
 }
 
+// The same, or the origin's (empty) box when no node is finite: what grids and tests bin over.
+inline Eigen::AlignedBox3d nonempty_node_box(std::span<const Vec3> nodes) {
+  Eigen::AlignedBox3d box = node_box(nodes);
+  if (box.isEmpty()) box.extend(Vec3::Zero());
+  return box;
+}
+
 // The bin of coordinate x among n bins of width 1 / inv_width from lo; coordinates beyond
 // either end (and NaN) go to the end bins.
 inline int bin_index(double x, double lo, double inv_width, int n) {

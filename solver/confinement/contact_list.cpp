@@ -4,16 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "solver/confinement/bins.hpp"
 #include "solver/confinement/node_repulsion.hpp"
 
 namespace cytosol::confinement {
-
-Vec3 image_centre(std::span<const Vec3> nodes) {
-  Eigen::AlignedBox3d box = node_box(nodes);
-  if (box.isEmpty()) box.extend(Vec3::Zero());
-  return box.center();
-}
 
 namespace {
 double largest_move_um(std::span<const Vec3> now, const std::vector<Vec3>& then) {

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "solver/confinement/bins.hpp"
 #include "solver/confinement/node_grid.hpp"
 #include "solver/core/domain.hpp"
 #include "solver/core/vec.hpp"
@@ -19,9 +20,9 @@ namespace cytosol::confinement {
 
 class ContactList {
  public:
-  // The skin, as a fraction of the reach: listing costs about a step's search over
-  // 27 cells, and a DP in a cell moves 1e-4 reach a step or less, so a list serves
-  // hundreds of steps (tens of a seeding's relaxation iterations).
+  // The skin, as a fraction of the reach: a listing costs about what a step's search
+  // over 27 cells did, and a list serves hundreds of steps (bench_rbc phi 0.5: one
+  // listing per ~490 steps, 13 in 6,375).
   static constexpr double skin_fraction = 0.2;
 
   // Lists the pairs within (1 + skin_fraction) reach_um anew when none is listed for these
@@ -51,14 +52,10 @@ class ContactList {
   std::size_t listings_ = 0;
 };
 
-// The centre the DPs' images are taken about: that of the finite nodes' box (the origin when
-// there are none).
-Vec3 image_centre(std::span<const Vec3> nodes);
-
 template <class F>
 void ContactList::for_each_contact(std::span<const Vec3> nodes, const Domain& domain,
                                    std::span<const Vec3> dps, double cutoff_um, F&& f) const {
-  const Vec3 centre = image_centre(nodes);
+  const Vec3 centre = nonempty_node_box(nodes).center();  // as the listing grid's
   const double c2 = cutoff_um * cutoff_um;
   for (std::size_t i = 0; i + 1 < start_.size(); ++i) {
     if (start_[i] == start_[i + 1]) continue;

@@ -51,8 +51,7 @@ double winding_number(const Vec3& p, std::span<const Vec3> nodes,
 
 InsideTest::InsideTest(std::span<const Vec3> nodes, std::span<const Triangle> triangles)
     : nodes_(nodes), triangles_(triangles) {
-  box_ = node_box(nodes);
-  if (box_.isEmpty()) box_.extend(Vec3::Zero());
+  box_ = nonempty_node_box(nodes);
   eps_um_ = 1e-9 * std::max(box_.diagonal().norm(), 1e-300);
   // About two triangles' worth of bins: a column meets some 20 triangles of a smooth cell.
   const Vec3 size = box_.sizes();

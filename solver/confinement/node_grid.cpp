@@ -9,8 +9,7 @@ namespace cytosol::confinement {
 
 void NodeGrid::build(std::span<const Vec3> nodes, double cutoff_um) {
   if (!(cutoff_um > 0.0)) throw std::invalid_argument("NodeGrid: cutoff_um must be > 0");
-  box_ = node_box(nodes);
-  if (box_.isEmpty()) box_.extend(Vec3::Zero());
+  box_ = nonempty_node_box(nodes);
   const Vec3 extent = box_.sizes().cwiseMax(cutoff_um);
   const double max_cells = 2.0 * static_cast<double>(nodes.size()) + 27.0;
   const double cell_um = std::max(cutoff_um, std::cbrt(extent.prod() / max_cells));
